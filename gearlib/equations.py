@@ -1,0 +1,227 @@
+"""Equations of motion of the 6-DOF model, derived with SymPy (the single source of the equations).
+
+The derivation follows the free bodies of the two wheels, as in the paper's Eqs. (13)-(19):
+
+* mesh deflection along the line of action  delta = r_bp theta_p - r_bg theta_g + y_p - y_g,
+* mesh force  N = K_m delta + C_m d(delta)/dt  (Eq. 8, all pairs together),
+* friction  F_f = mu N, T_fp = a_p N, T_fg = a_g N with the load-normalised factors of
+  :class:`gearlib.friction.FrictionFactors`,
+* motor law (Eq. 19)  T_p(t) = T_p0 + k_fb (omega_p - d(theta_p)/dt),
+
+with two errata corrected (see :mod:`gearlib.friction` and the book's chapter on the equations):
+the gear's friction torque enters with sign ``sigma`` (+1, dissipative; Eq. 14 prints -1), and the
+x equations carry x bearing terms (Eq. 17 prints y).
+
+The time-varying coefficients K_m, C_m, mu, a_p, a_g are kept as plain symbols: with the mesh position
+taken from the nominal rotation they depend on time only, so the model is linear with time-periodic
+coefficients. Writing the angles as nominal rotation plus deviation, theta = omega t + phi, and using
+the nominal speed ratio omega_g = omega_p r_bp / r_bg removes t from the equations. Because only the
+combination s = r_bp phi_p - r_bg phi_g enters the forces, the reduced state
+(s, y_p, y_g, x_p, x_g, and the six velocities) has no rigid-body zero eigenvalue; it is what the
+modal and periodic solvers use.
+
+Nothing here imports at ``import gearlib`` time: :func:`derive_equations` runs once, on first use.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+__all__ = ["SymbolicModel", "derive_equations", "printed_equations", "DOF_NAMES", "REDUCED_POSITION_NAMES"]
+
+#: Degrees of freedom, in the order of every vector and matrix of the package.
+DOF_NAMES = ("theta_p", "theta_g", "y_p", "y_g", "x_p", "x_g")
+#: Positions of the reduced state (s = r_bp phi_p - r_bg phi_g replaces the two angles).
+REDUCED_POSITION_NAMES = ("s", "y_p", "y_g", "x_p", "x_g")
+
+
+@dataclass(frozen=True)
+class SymbolicModel:
+    """Result of the SymPy derivation.
+
+    Attributes
+    ----------
+    t : time symbol.
+    coordinates : the six absolute coordinates theta_p(t), theta_g(t), y_p(t), ..., x_g(t).
+    deviations : phi_p(t), phi_g(t), y_p(t), ..., x_g(t) (angles minus nominal rotation).
+    parameters : constant symbols, in the order the numeric functions take them.
+    coefficients : time-varying symbols (K_m, C_m, mu, a_p, a_g).
+    delta, mesh_force : mesh deflection and mesh force in the absolute coordinates.
+    equations : the six equations of motion, ``sympy.Eq(lhs, rhs)`` with m * acceleration on the left.
+    M, C, K, f : M q'' + C q' + K q = f in the deviation coordinates.
+    P : 5x6 matrix with (s, y_p, y_g, x_p, x_g) = P q.
+    K_reduced : K q = K_reduced P q (exact: K has P's null space).
+    A_reduced, b_reduced : first-order form z' = A z + b of the reduced state (11 states).
+    A_full, b_full : first-order form of the full state (q, q'), 12 states.
+    mesh_force_row_reduced, mesh_force_row_full : row vectors with N = row . z for each state.
+    excitation_reduced : input vector of a unit mesh force (e.g. K_m times a transmission error) in
+        the reduced first-order form: z' = A z + excitation_reduced F(t).
+    """
+
+    t: Any
+    coordinates: tuple[Any, ...]
+    deviations: tuple[Any, ...]
+    parameters: tuple[Any, ...]
+    coefficients: tuple[Any, ...]
+    delta: Any
+    mesh_force: Any
+    equations: tuple[Any, ...]
+    M: Any
+    C: Any
+    K: Any
+    f: Any
+    P: Any
+    K_reduced: Any
+    A_reduced: Any
+    b_reduced: Any
+    A_full: Any
+    b_full: Any
+    mesh_force_row_reduced: Any
+    mesh_force_row_full: Any
+    excitation_reduced: Any
+
+
+@lru_cache(maxsize=1)
+def derive_equations() -> SymbolicModel:
+    """Derive the equations of motion (runs once per process; takes about a second)."""
+    import sympy as sp
+
+    t = sp.Symbol("t", real=True)
+    # Constant parameters (per-wheel bearing constants, as in the paper's Fig. 4 notation).
+    I_p, I_g, m_p, m_g = sp.symbols("I_p I_g m_p m_g", positive=True)
+    r_bp, r_bg = sp.symbols("r_bp r_bg", positive=True)
+    k_xp, k_yp, k_xg, k_yg = sp.symbols("k_xp k_yp k_xg k_yg", positive=True)
+    c_xp, c_yp, c_xg, c_yg = sp.symbols("c_xp c_yp c_xg c_yg", nonnegative=True)
+    T_p0, T_g, k_fb, omega_p = sp.symbols("T_p0 T_g k_fb omega_p", real=True)
+    sigma = sp.Symbol("sigma", real=True)  # sign of the gear's friction torque
+    # Time-varying coefficients: functions of t only (nominal mesh kinematics).
+    K_m, C_m, mu, a_p, a_g = sp.symbols("K_m C_m mu a_p a_g", real=True)
+
+    theta_p, theta_g, y_p, y_g, x_p, x_g = (sp.Function(n, real=True)(t) for n in DOF_NAMES)
+    coords = (theta_p, theta_g, y_p, y_g, x_p, x_g)
+    d = lambda e: sp.diff(e, t)  # noqa: E731
+
+    delta = r_bp * theta_p - r_bg * theta_g + y_p - y_g
+    N = K_m * delta + C_m * d(delta)
+    F_f, T_fp, T_fg = mu * N, a_p * N, a_g * N
+    T_motor = T_p0 + k_fb * (omega_p - d(theta_p))
+
+    # Free bodies: the mesh force pushes the pinion towards -y and the gear towards +y and resists the
+    # pinion's rotation; friction acts along x (+ on the pinion) and its torque is derived in
+    # gearlib.friction. Bearings act on each wheel's centre.
+    eqs = (
+        sp.Eq(I_p * d(d(theta_p)), T_motor - r_bp * N - T_fp),
+        sp.Eq(I_g * d(d(theta_g)), r_bg * N - T_g + sigma * T_fg),
+        sp.Eq(m_p * d(d(y_p)), -N - c_yp * d(y_p) - k_yp * y_p),
+        sp.Eq(m_g * d(d(y_g)), N - c_yg * d(y_g) - k_yg * y_g),
+        sp.Eq(m_p * d(d(x_p)), F_f - c_xp * d(x_p) - k_xp * x_p),
+        sp.Eq(m_g * d(d(x_g)), -F_f - c_xg * d(x_g) - k_xg * x_g),
+    )
+
+    # Deviation from the nominal rotation, with the nominal speed ratio r_bp omega_p = r_bg omega_g.
+    phi_p, phi_g = sp.Function("phi_p", real=True)(t), sp.Function("phi_g", real=True)(t)
+    omega_g = omega_p * r_bp / r_bg
+    deviations = (phi_p, phi_g, y_p, y_g, x_p, x_g)
+    to_dev = {theta_p: omega_p * t + phi_p, theta_g: omega_g * t + phi_g}
+    residuals = [sp.expand((e.lhs - e.rhs).subs(to_dev).doit()) for e in eqs]
+
+    # Replace q, q', q'' by plain symbols to read off the matrices.
+    q = sp.symbols("q0:6", real=True)
+    qd = sp.symbols("qd0:6", real=True)
+    qdd = sp.symbols("qdd0:6", real=True)
+    plain: dict[Any, Any] = {}
+    for fn, s0, s1, s2 in zip(deviations, q, qd, qdd):
+        plain[d(d(fn))] = s2
+        plain[d(fn)] = s1
+        plain[fn] = s0
+    res = sp.Matrix([sp.expand(r.subs(plain)) for r in residuals])
+    if any(r.has(t) for r in res):  # the nominal-rotation terms must cancel exactly
+        raise RuntimeError("time did not cancel from the deviation equations")
+    M = res.jacobian(qdd)
+    C = res.jacobian(qd)
+    K = res.jacobian(q)
+    f = -(res - M * sp.Matrix(qdd) - C * sp.Matrix(qd) - K * sp.Matrix(q)).applyfunc(sp.expand)
+
+    # Reduced positions: s = r_bp phi_p - r_bg phi_g replaces the angles.
+    s_sym = sp.Symbol("s", real=True)
+    reduced_q = (s_sym,) + q[2:]
+    P = sp.Matrix([[r_bp, -r_bg, 0, 0, 0, 0]] + [[0] * (i + 2) + [1] + [0] * (3 - i) for i in range(4)])
+    Kq = (K * sp.Matrix(q)).subs(q[0], (s_sym + r_bg * q[1]) / r_bp).applyfunc(sp.expand)
+    if any(e.has(q[1]) for e in Kq):
+        raise RuntimeError("stiffness does not factor through s = r_bp phi_p - r_bg phi_g")
+    K_reduced = Kq.jacobian(reduced_q)
+
+    Minv = sp.diag(*[1 / M[i, i] for i in range(6)])  # M is diagonal (checked in the tests)
+    zero6 = sp.zeros(6, 6)
+    A_reduced = sp.Matrix(sp.BlockMatrix([[sp.zeros(5, 5), P], [-Minv * K_reduced, -Minv * C]]))
+    b_reduced = sp.Matrix.vstack(sp.zeros(5, 1), Minv * f)
+    A_full = sp.Matrix(sp.BlockMatrix([[zero6, sp.eye(6)], [-Minv * K, -Minv * C]]))
+    b_full = sp.Matrix.vstack(sp.zeros(6, 1), Minv * f)
+
+    N_plain = sp.expand(N.subs(to_dev).doit().subs(plain))
+    N_reduced = sp.expand(N_plain.subs(q[0], (s_sym + r_bg * q[1]) / r_bp))
+    mesh_row = sp.Matrix([N_reduced]).jacobian(list(reduced_q) + list(qd))
+    mesh_row_full = sp.Matrix([N_plain]).jacobian(list(q) + list(qd))
+    # A unit mesh force does the virtual work -d(delta) on the coordinates.
+    unit_mesh_load = -sp.Matrix([sp.expand(delta.subs(to_dev).subs(plain))]).jacobian(q).T
+    excitation = sp.Matrix.vstack(sp.zeros(5, 1), Minv * unit_mesh_load)
+
+    parameters = (
+        I_p, I_g, m_p, m_g, r_bp, r_bg, k_xp, k_yp, k_xg, k_yg, c_xp, c_yp, c_xg, c_yg,
+        T_p0, T_g, k_fb, omega_p, sigma,
+    )
+    return SymbolicModel(
+        t=t,
+        coordinates=coords,
+        deviations=deviations,
+        parameters=parameters,
+        coefficients=(K_m, C_m, mu, a_p, a_g),
+        delta=delta,
+        mesh_force=N,
+        equations=eqs,
+        M=M,
+        C=C,
+        K=K,
+        f=f,
+        P=P,
+        K_reduced=K_reduced,
+        A_reduced=A_reduced,
+        b_reduced=b_reduced,
+        A_full=A_full,
+        b_full=b_full,
+        mesh_force_row_reduced=mesh_row,
+        mesh_force_row_full=mesh_row_full,
+        excitation_reduced=excitation,
+    )
+
+
+def printed_equations() -> tuple[Any, ...]:
+    """The paper's Eqs. (13)-(18) exactly as printed, in the symbols of :func:`derive_equations`.
+
+    Returned as residuals (left side minus right side) so that they can be compared with the derived
+    equations term by term. Two differences remain: the sign of T_fg in Eq. (14) and y for x in the
+    bearing terms of Eq. (17).
+    """
+    import sympy as sp
+
+    sm = derive_equations()
+    t = sm.t
+    theta_p, theta_g, y_p, y_g, x_p, x_g = sm.coordinates
+    (I_p, I_g, m_p, m_g, r_bp, r_bg, k_xp, k_yp, k_xg, k_yg, c_xp, c_yp, c_xg, c_yg,
+     T_p0, T_g, k_fb, omega_p, _sigma) = sm.parameters
+    K_m, C_m, mu, a_p, a_g = sm.coefficients
+    d = lambda e: sp.diff(e, t)  # noqa: E731
+    delta = r_bp * theta_p - r_bg * theta_g + y_p - y_g
+    N = K_m * delta + C_m * d(delta)
+    T_p = T_p0 + k_fb * (omega_p - d(theta_p))  # Eq. (19) read as a motor law
+    T_fp, T_fg, F_f = a_p * N, a_g * N, mu * N
+    return (
+        I_p * d(d(theta_p)) + r_bp * N + T_fp - T_p,  # (13)
+        I_g * d(d(theta_g)) - r_bg * N + T_fg + T_g,  # (14)
+        m_p * d(d(y_p)) + N + c_yp * d(y_p) + k_yp * y_p,  # (15)
+        m_g * d(d(y_g)) - N + c_yg * d(y_g) + k_yg * y_g,  # (16)
+        m_p * d(d(x_p)) + c_xp * d(y_p) + k_xp * y_p - F_f,  # (17), y misprinted for x
+        m_g * d(d(x_g)) + c_xg * d(x_g) + k_xg * x_g + F_f,  # (18)
+    )

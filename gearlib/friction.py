@@ -1,0 +1,136 @@
+"""Coulomb sliding friction along the path of contact (the paper's Eqs. 4-11, corrected).
+
+Sign conventions, derived from the geometry
+-------------------------------------------
+Take the line of action as the y axis, pointing from N1 to N2, and x perpendicular to it, pointing
+from the pinion's centre towards N1. Each wheel's angle is positive in its own sense of rotation. The
+surface velocities at a contact point, perpendicular to the line of action, are -rho_p omega_p
+(pinion) and -rho_g omega_g (gear), so the pinion slides over the gear at -V_s with
+
+    V_s = rho_p omega_p - rho_g omega_g                                  (Eq. 6)
+
+negative in the approach (rho_p below the pitch arm), zero at the pitch point, positive in the recess.
+Friction opposes the relative sliding: the force on the pinion is +mu N along x with
+mu = mu0 sgn(V_s) (Eq. 7), and -mu N on the gear. The torque of that force is -rho_p mu N about the
+pinion (in the pinion's sense) and +rho_g mu N about the gear (in the gear's sense). Friction power on
+the nominal motion is then
+
+    P_f = -mu N rho_p omega_p + mu N rho_g omega_g = -mu0 N |V_s| <= 0.
+
+Eq. (14) as printed adds T_fg with the pinion's sign (-rho_g mu N), which gives
+P_f = -mu N (rho_p omega_p + rho_g omega_g), positive for half of each cycle. The parameter
+``friction_torque_sign`` selects the derived (``"dissipative"``) or the printed sign.
+
+Equal load sharing: N_i = N / n for the n pairs in contact, so F_f = N sum(mu_i) / n,
+T_fp = N sum(mu_i rho_p,i) / n and T_fg = N sum(mu_i rho_g,i) / n. The three load-normalised sums
+(:class:`FrictionFactors`) are what the equations of motion need.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .geometry import gear_geometry
+from .mesh import contact_positions
+from .parameters import GearParameters
+
+__all__ = [
+    "FrictionFactors",
+    "friction_arms",
+    "sliding_velocity",
+    "friction_coefficients",
+    "friction_factors",
+    "friction_force",
+    "friction_torques",
+    "friction_power",
+    "gear_torque_sign",
+]
+
+
+def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Friction arms rho_p,i and rho_g,i = N1N2 - rho_p,i of the two tooth pairs, m.
+
+    Returns arrays of shape (2, *t.shape); use :func:`gearlib.mesh.contact_positions` for which pairs
+    are in contact.
+    """
+    rho_p, _ = contact_positions(t, p)
+    return rho_p, gear_geometry(p).n1n2 - rho_p
+
+
+def sliding_velocity(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Sliding velocity V_s,i = rho_p,i omega_p - rho_g,i omega_g of each pair on the nominal motion, m/s.
+
+    Shape (2, *t.shape); NaN for a pair that is not in contact (it has no sliding velocity).
+    """
+    g = gear_geometry(p)
+    rho_p, rho_g = friction_arms(t, p)
+    _, in_contact = contact_positions(t, p)
+    return np.where(in_contact, rho_p * g.omega_p - rho_g * g.omega_g, np.nan)
+
+
+def friction_coefficients(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Signed friction coefficients mu_i = mu0 sgn(V_s,i); zero for a pair out of contact."""
+    vs = sliding_velocity(t, p)
+    return np.where(np.isnan(vs), 0.0, p.mu0 * np.sign(np.nan_to_num(vs)))
+
+
+@dataclass(frozen=True)
+class FrictionFactors:
+    """Friction per unit mesh force (equal load sharing), arrays over time.
+
+    Attributes
+    ----------
+    mu : F_f / N = sum(mu_i) / n, dimensionless.
+    arm_p : T_fp / N = sum(mu_i rho_p,i) / n, m.
+    arm_g : T_fg / N = sum(mu_i rho_g,i) / n, m.
+    """
+
+    mu: NDArray[np.float64]
+    arm_p: NDArray[np.float64]
+    arm_g: NDArray[np.float64]
+
+
+def friction_factors(t: ArrayLike, p: GearParameters) -> FrictionFactors:
+    """Load-normalised friction force and torque arms at time ``t`` (s)."""
+    rho_p, rho_g = friction_arms(t, p)
+    _, in_contact = contact_positions(t, p)
+    mu_i = friction_coefficients(t, p)
+    n = in_contact.sum(axis=0)
+    return FrictionFactors(
+        mu=mu_i.sum(axis=0) / n,
+        arm_p=(mu_i * rho_p).sum(axis=0) / n,
+        arm_g=(mu_i * rho_g).sum(axis=0) / n,
+    )
+
+
+def friction_force(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Total friction force F_f = sum(mu_i N_i) on the pinion, along x, N (Eq. 9 summed over pairs)."""
+    return friction_factors(t, p).mu * np.asarray(mesh_force, dtype=float)
+
+
+def friction_torques(
+    t: ArrayLike, mesh_force: ArrayLike, p: GearParameters
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Friction torques T_fp = sum(mu_i N_i rho_p,i) and T_fg = sum(mu_i N_i rho_g,i), N m (Eqs. 10-11).
+
+    These are magnitudes with the sign of mu; how each acts on its wheel is set by the equations of
+    motion (the pinion's is subtracted, the gear's added with :func:`gear_torque_sign`).
+    """
+    f = friction_factors(t, p)
+    n = np.asarray(mesh_force, dtype=float)
+    return f.arm_p * n, f.arm_g * n
+
+
+def gear_torque_sign(p: GearParameters) -> float:
+    """+1 for the derived, dissipative sign of T_fg in the gear's equation, -1 for the printed Eq. (14)."""
+    return 1.0 if p.friction_torque_sign == "dissipative" else -1.0
+
+
+def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Power of the friction torques on the nominal rotation, W (<= 0 for the dissipative sign)."""
+    g = gear_geometry(p)
+    t_fp, t_fg = friction_torques(t, mesh_force, p)
+    return -t_fp * g.omega_p + gear_torque_sign(p) * t_fg * g.omega_g

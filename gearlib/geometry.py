@@ -1,0 +1,141 @@
+"""Geometry and kinematics derived from :class:`~gearlib.parameters.GearParameters`.
+
+Conventions (also used by :mod:`gearlib.mesh` and :mod:`gearlib.friction`):
+
+* The line of action runs from N1 (tangent point on the pinion's base circle) to N2 (on the gear's).
+  The pinion's friction arm rho_p is the distance from N1 to a contact point, the gear's arm
+  rho_g = N1N2 - rho_p the distance from N2.
+* Contact starts at A, where the gear's tip circle cuts the line of action (rho_p = AC, Eq. 1) and ends
+  at B, where the pinion's tip circle cuts it (rho_g = FB, Eq. 2). The pitch point P lies at
+  rho_p = r_bp tan(alpha) = r_p sin(alpha).
+* Speed ratio. Table 1's pitch radii are rounded (2 r / z differs between the wheels in the 4th digit).
+  We take the gear speed from the radii, omega_g = omega_p r_bp / r_bg, the one rule under which the
+  nominal rotation leaves the mesh deflection unchanged *and* sliding vanishes exactly at the pitch
+  point. It gives 1832.3 rpm where Table 1 prints 1832.6 rpm (= 1485 z_p / z_g).
+* Inertias: solid discs of the pitch radius, I = m r^2 / 2 ("solid discs" in the paper).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+from .parameters import GearParameters
+
+__all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "PRINTED_CONTACT_RATIO"]
+
+#: Contact ratio printed in Table 1 of the paper (our derived value is used by the model).
+PRINTED_CONTACT_RATIO = 1.7822
+
+
+def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
+    """Arms at the ends of the path of contact and the contact ratio.
+
+    Returns
+    -------
+    (AC, FB, contact_ratio) : tuple of float
+        AC = rho_p at the start of contact (m, Eq. 1), FB = rho_g at the end of contact (m, Eq. 2),
+        contact ratio = path length / base pitch (dimensionless).
+    """
+    alpha = math.radians(p.alpha_deg)
+    r_bp, r_bg = p.r_p * math.cos(alpha), p.r_g * math.cos(alpha)
+    r_ap, r_ag = p.r_p + p.h_a, p.r_g + p.h_a
+    n1n2 = (p.r_p + p.r_g) * math.sin(alpha)
+    ac = n1n2 - math.sqrt(r_ag**2 - r_bg**2)
+    fb = n1n2 - math.sqrt(r_ap**2 - r_bp**2)
+    base_pitch = 2.0 * math.pi * r_bp / p.z_p
+    return ac, fb, (n1n2 - ac - fb) / base_pitch
+
+
+def contact_ratio_of(p: GearParameters) -> float:
+    """Contact ratio from the geometry (path of contact / base pitch)."""
+    return contact_path_of(p)[2]
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """Derived geometry and kinematics. Lengths in m, angles in rad, speeds in rad/s, frequencies in Hz.
+
+    Attributes
+    ----------
+    r_bp, r_bg : base radii r cos(alpha).
+    r_ap, r_ag : tip radii r + h_a.
+    base_pitch : p_b = 2 pi r_bp / z_p (Eq. 3, DF = CF).
+    n1n2 : length N1N2 = (r_p + r_g) sin(alpha) between the base-circle tangent points.
+    ac : pinion arm at the start of contact (Eq. 1).
+    fb : gear arm at the end of contact (Eq. 2).
+    path_length : length AB of the path of contact.
+    pitch_arm_p : pinion arm at the pitch point, r_p sin(alpha).
+    contact_ratio : AB / p_b, derived (the model uses this one).
+    contact_ratio_printed : 1.7822, Table 1 (reported for comparison only).
+    omega_p, omega_g : nominal angular speeds.
+    n_g_rpm : nominal gear speed, rev/min.
+    pinion_shaft_hz, gear_shaft_hz : shaft rotation frequencies.
+    gmf_hz : gear-mesh frequency z_p n_p / 60.
+    mesh_period : 1 / GMF, s.
+    I_p, I_g : polar inertias of solid discs, kg m^2.
+    equivalent_mass : m_e = I_p I_g / (I_p r_bg^2 + I_g r_bp^2), kg (mass of the torsional mesh mode).
+    """
+
+    r_bp: float
+    r_bg: float
+    r_ap: float
+    r_ag: float
+    base_pitch: float
+    n1n2: float
+    ac: float
+    fb: float
+    path_length: float
+    pitch_arm_p: float
+    contact_ratio: float
+    contact_ratio_printed: float
+    omega_p: float
+    omega_g: float
+    n_g_rpm: float
+    pinion_shaft_hz: float
+    gear_shaft_hz: float
+    gmf_hz: float
+    mesh_period: float
+    I_p: float
+    I_g: float
+    equivalent_mass: float
+
+
+@lru_cache(maxsize=256)
+def gear_geometry(p: GearParameters) -> Geometry:
+    """Compute the :class:`Geometry` of a parameter set (cached: parameters are immutable)."""
+    alpha = math.radians(p.alpha_deg)
+    r_bp, r_bg = p.r_p * math.cos(alpha), p.r_g * math.cos(alpha)
+    ac, fb, eps = contact_path_of(p)
+    n1n2 = (p.r_p + p.r_g) * math.sin(alpha)
+    base_pitch = 2.0 * math.pi * r_bp / p.z_p
+    omega_p = 2.0 * math.pi * p.n_p_rpm / 60.0
+    omega_g = omega_p * r_bp / r_bg
+    pinion_shaft_hz = p.n_p_rpm / 60.0
+    gmf = p.z_p * pinion_shaft_hz
+    I_p, I_g = 0.5 * p.m_p * p.r_p**2, 0.5 * p.m_g * p.r_g**2
+    return Geometry(
+        r_bp=r_bp,
+        r_bg=r_bg,
+        r_ap=p.r_p + p.h_a,
+        r_ag=p.r_g + p.h_a,
+        base_pitch=base_pitch,
+        n1n2=n1n2,
+        ac=ac,
+        fb=fb,
+        path_length=n1n2 - ac - fb,
+        pitch_arm_p=p.r_p * math.sin(alpha),
+        contact_ratio=eps,
+        contact_ratio_printed=PRINTED_CONTACT_RATIO,
+        omega_p=omega_p,
+        omega_g=omega_g,
+        n_g_rpm=omega_g * 60.0 / (2.0 * math.pi),
+        pinion_shaft_hz=pinion_shaft_hz,
+        gear_shaft_hz=omega_g / (2.0 * math.pi),
+        gmf_hz=gmf,
+        mesh_period=1.0 / gmf,
+        I_p=I_p,
+        I_g=I_g,
+        equivalent_mass=I_p * I_g / (I_p * r_bg**2 + I_g * r_bp**2),
+    )

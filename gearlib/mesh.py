@@ -1,0 +1,160 @@
+"""Tooth pairs in contact, mesh stiffness and mesh damping (equal load sharing).
+
+The mesh position follows the *nominal* rotation: the contact points advance along the line of action
+at the base-circle speed r_bp omega_p, and a new pair enters at A every mesh period. With a contact
+ratio eps in (1, 2) there are two pairs in contact for the first (eps - 1) of each mesh period and one
+pair for the rest. Each pair carries the same stiffness ``k_pair`` and, with equal load sharing, the
+same share of the load (Vaishya & Singh 2001).
+
+All functions are vectorised over time ``t`` (s) and return NumPy arrays.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .geometry import gear_geometry
+from .parameters import GearParameters
+
+__all__ = [
+    "MeshSegment",
+    "contact_positions",
+    "pairs_in_contact",
+    "mesh_stiffness",
+    "mesh_damping",
+    "mean_mesh_stiffness",
+    "mesh_damping_coefficient",
+    "mesh_segments",
+    "switching_times",
+]
+
+#: Number of tooth pairs tracked: pair 0 entered last, pair 1 one base pitch ahead of it.
+N_PAIRS = 2
+
+
+def contact_positions(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Pinion arms of the tooth pairs and whether each pair is in contact.
+
+    rho_p,i(t) = AC + mod(r_bp omega_p t, p_b) + i p_b for i = 0, 1 (the corrected Eq. 4: the arm wraps
+    every base pitch).
+
+    Parameters
+    ----------
+    t : array_like
+        Time, s.
+    p : GearParameters
+
+    Returns
+    -------
+    rho_p : ndarray, shape (2, *t.shape)
+        Distance from N1 to the contact point of pair i, m (defined also when not in contact).
+    in_contact : ndarray of bool, shape (2, *t.shape)
+        True where pair i is on the path of contact A-B.
+    """
+    g = gear_geometry(p)
+    t = np.asarray(t, dtype=float)
+    u = np.mod(g.r_bp * g.omega_p * t, g.base_pitch)
+    i = np.arange(N_PAIRS).reshape((N_PAIRS,) + (1,) * t.ndim)
+    rho_p = g.ac + u + i * g.base_pitch
+    # A relative tolerance keeps the pair that sits exactly at B from flickering in and out.
+    in_contact = rho_p <= g.ac + g.path_length * (1.0 + 1e-12)
+    return rho_p, in_contact
+
+
+def pairs_in_contact(t: ArrayLike, p: GearParameters) -> NDArray[np.int_]:
+    """Number of tooth pairs in contact (1 or 2) at time ``t`` (s)."""
+    return contact_positions(t, p)[1].sum(axis=0)
+
+
+def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2)."""
+    return pairs_in_contact(t, p) * p.k_pair
+
+
+def mean_mesh_stiffness(p: GearParameters) -> float:
+    """Time average of K_m over a mesh period, eps k_pair, N/m (the linear model's stiffness)."""
+    return gear_geometry(p).contact_ratio * p.k_pair
+
+
+def mesh_damping_coefficient(k_mesh: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Mesh damping C_m for a given mesh stiffness, N s/m.
+
+    ``damping_form="equivalent-mass"``: C_m = 2 zeta sqrt(K_m m_e), the critical damping of the
+    torsional mesh mode scaled by zeta. ``"as-printed"``: Eq. (12), C_m = 2 zeta sqrt(K_m (I_p + I_g)),
+    which mixes units (kg m^2 for kg) and gives about 14 times less damping here.
+    """
+    g = gear_geometry(p)
+    mass = g.equivalent_mass if p.damping_form == "equivalent-mass" else g.I_p + g.I_g
+    return 2.0 * p.zeta_mesh * np.sqrt(np.asarray(k_mesh, dtype=float) * mass)
+
+
+def mesh_damping(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Mesh damping C_m(t), N s/m, following the stiffness wave."""
+    return mesh_damping_coefficient(mesh_stiffness(t, p), p)
+
+
+def _switch_phases(p: GearParameters) -> NDArray[np.float64]:
+    """Phases u in [0, p_b) along the line of action where a coefficient of the model jumps."""
+    g = gear_geometry(p)
+    double_end = g.path_length - g.base_pitch  # (eps - 1) p_b: pair 1 leaves at B
+    phases = [0.0, double_end]
+    for i in range(N_PAIRS):
+        u_pitch = g.pitch_arm_p - g.ac - i * g.base_pitch
+        in_range = 0.0 <= u_pitch < g.base_pitch and (i == 0 or u_pitch <= double_end)
+        if in_range:
+            phases.append(u_pitch)
+    return np.unique(np.asarray(phases))
+
+
+@dataclass(frozen=True)
+class MeshSegment:
+    """A stretch of a mesh period on which the mesh stiffness and friction signs are constant.
+
+    Attributes
+    ----------
+    t_start, t_end : float
+        Limits within the first mesh period [0, T), s.
+    n_pairs : int
+        Pairs in contact.
+    """
+
+    t_start: float
+    t_end: float
+    n_pairs: int
+
+    @property
+    def midpoint(self) -> float:
+        return 0.5 * (self.t_start + self.t_end)
+
+
+@lru_cache(maxsize=256)
+def mesh_segments(p: GearParameters) -> tuple[MeshSegment, ...]:
+    """Split the first mesh period at every switching instant (computed once per parameter set)."""
+    g = gear_geometry(p)
+    speed = g.r_bp * g.omega_p
+    edges = np.append(_switch_phases(p) / speed, g.mesh_period)
+    segs = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        if b - a > 1e-12 * g.mesh_period:
+            segs.append(MeshSegment(float(a), float(b), int(pairs_in_contact(0.5 * (a + b), p))))
+    return tuple(segs)
+
+
+def switching_times(p: GearParameters, t_end: float, t_start: float = 0.0) -> NDArray[np.float64]:
+    """All switching instants in [t_start, t_end], s, including both ends.
+
+    Switching instants are the start and the end of double contact and the pitch-point crossings;
+    a time integrator must restart at each of them because the right-hand side jumps there.
+    """
+    g = gear_geometry(p)
+    T = g.mesh_period
+    local = np.array([s.t_start for s in mesh_segments(p)])
+    k0, k1 = math.floor(t_start / T), math.ceil(t_end / T)
+    grid = (np.arange(k0, k1 + 1)[:, None] * T + local[None, :]).ravel()
+    inner = grid[(grid > t_start) & (grid < t_end)]
+    return np.concatenate(([t_start], inner, [t_end]))

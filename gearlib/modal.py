@@ -1,0 +1,147 @@
+"""Linear modal analysis of the mean system (the paper's Section 3.1).
+
+The mean system replaces the mesh stiffness wave by its average eps k_pair (and the mesh damping by
+the matching value) and leaves friction out, as the paper does. Its state-space eigenvalues give the
+natural frequencies and damping ratios. The reduced state (see :mod:`gearlib.equations`) has no
+rigid-body zero root; with the motor law of Eq. (19) the rigid-body rotation is a real, strongly
+damped root (a speed mode), not a vibration mode, and is reported separately.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .equations import DOF_NAMES
+from .parameters import GearParameters
+from .system import gear_system
+
+__all__ = ["Mode", "ModalAnalysis", "FrequencyResponse", "modal_analysis", "frequency_response"]
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One vibration mode of the mean system.
+
+    Attributes
+    ----------
+    frequency_hz : undamped natural frequency |lambda| / 2 pi, Hz.
+    damped_frequency_hz : Im(lambda) / 2 pi, Hz.
+    damping_ratio : -Re(lambda) / |lambda|.
+    dominant_dof : DOF holding the largest share of the mode's kinetic energy.
+    energy_share : kinetic-energy fraction of each DOF, in :data:`DOF_NAMES` order.
+    shape : complex velocity shape of the six DOFs (rad/s, m/s), normalised to unit max modulus.
+    eigenvalue : lambda, 1/s.
+    """
+
+    frequency_hz: float
+    damped_frequency_hz: float
+    damping_ratio: float
+    dominant_dof: str
+    energy_share: tuple[float, ...]
+    shape: NDArray[np.complex128]
+    eigenvalue: complex
+
+
+@dataclass(frozen=True)
+class ModalAnalysis:
+    """Modes of the mean system.
+
+    Attributes
+    ----------
+    params : parameters.
+    modes : vibration modes (complex pairs), sorted by frequency.
+    real_roots : real eigenvalues, 1/s. With k_fb > 0 one of them is the rigid-body speed mode,
+        decaying as exp(lambda t) under the motor's speed feedback; others (if any) are overdamped.
+    mesh_stiffness : the mean mesh stiffness used, N/m.
+    note : one line on how the rigid-body rotation is treated.
+    """
+
+    params: GearParameters
+    modes: tuple[Mode, ...]
+    real_roots: tuple[float, ...]
+    mesh_stiffness: float
+    note: str
+
+    def frequencies_hz(self) -> NDArray[np.float64]:
+        return np.array([m.frequency_hz for m in self.modes])
+
+
+def modal_analysis(p: GearParameters) -> ModalAnalysis:
+    """Eigen-analysis of the mean (average-stiffness, friction-free) system."""
+    sys_ = gear_system(p)
+    coeffs = sys_.mean_coefficients()
+    A = sys_.state_matrix(coeffs, reduced=True)
+    lam, vec = np.linalg.eig(A)
+    g = sys_.geometry
+    masses = np.array([g.I_p, g.I_g, p.m_p, p.m_g, p.m_p, p.m_g])
+    scale = max(np.abs(lam).max(), 1.0)
+    modes, reals = [], []
+    for i in range(lam.size):
+        li = lam[i]
+        if abs(li.imag) <= 1e-9 * scale:
+            reals.append(float(li.real))
+            continue
+        if li.imag < 0:
+            continue
+        v = vec[5:, i]
+        energy = masses * np.abs(v) ** 2
+        share = energy / energy.sum()
+        shape = v / v[np.argmax(np.abs(v))]
+        modes.append(
+            Mode(
+                frequency_hz=abs(li) / (2 * math.pi),
+                damped_frequency_hz=li.imag / (2 * math.pi),
+                damping_ratio=-li.real / abs(li),
+                dominant_dof=DOF_NAMES[int(np.argmax(share))],
+                energy_share=tuple(float(x) for x in share),
+                shape=shape,
+                eigenvalue=complex(li),
+            )
+        )
+    modes.sort(key=lambda m: m.frequency_hz)
+    note = (
+        "rigid-body rotation removed by the coordinate s = r_bp phi_p - r_bg phi_g; "
+        + ("the motor law leaves a real speed root" if p.k_fb > 0 else "k_fb = 0 leaves a free speed root (0)")
+    )
+    return ModalAnalysis(p, tuple(modes), tuple(sorted(reals)), coeffs[0], note)
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """Response of the mean system to a harmonic unit mesh force (per N of mesh excitation).
+
+    Attributes
+    ----------
+    frequency_hz : excitation frequencies, Hz.
+    displacement, velocity, acceleration : complex, shape (6, n_f), in rad|m, rad/s|m/s and
+        rad/s^2|m/s^2 per N, in :data:`DOF_NAMES` order.
+    """
+
+    params: GearParameters
+    frequency_hz: NDArray[np.float64]
+    displacement: NDArray[np.complex128]
+    velocity: NDArray[np.complex128]
+    acceleration: NDArray[np.complex128]
+
+
+def frequency_response(p: GearParameters, frequency_hz: ArrayLike) -> FrequencyResponse:
+    """Frequency response functions for the paper's Figs. 5 (velocity) and 6 (acceleration).
+
+    The excitation is a harmonic force acting along the line of action between the teeth (the
+    equivalent of a mesh-stiffness or transmission-error excitation K_m e(t)).
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise ValueError("frequency_hz must be positive finite frequencies (Hz)")
+    sys_ = gear_system(p)
+    A = sys_.state_matrix(sys_.mean_coefficients(), reduced=True)
+    B = sys_.mesh_excitation()
+    w = 2 * math.pi * f
+    eye = np.eye(A.shape[0])
+    Z = np.linalg.solve(1j * w[:, None, None] * eye[None] - A[None], np.broadcast_to(B, (f.size, B.size))[..., None])
+    vel = Z[:, 5:, 0].T
+    return FrequencyResponse(p, f, vel / (1j * w), vel, vel * (1j * w))

@@ -1,0 +1,223 @@
+"""Input parameters of the spur-gear model (the paper's Table 1 plus the inputs it omits).
+
+One immutable object, :class:`GearParameters`, is the only input every solver needs. All values are
+SI (m, kg, s, N, rad) except the two fields whose names carry their unit (``n_p_rpm``, ``alpha_deg``).
+Every field is validated when the object is built: a bad value raises :class:`ValueError` naming the
+field, the value and the valid range.
+
+Sources of the defaults
+-----------------------
+Table 1 of Hamad, Brethee & Ibrahim (2021): ``z_p, z_g, r_p, r_g, m_p, m_g, n_p_rpm, alpha_deg, h_a,
+T_p, T_g`` and, from the text, ``k_pair`` ("10^7 N/m" per tooth pair), ``mu0 = 0.1`` and the motor
+law of Eq. (19), ``k_fb = 10 N m s/rad``.
+
+Not given by the paper (assumptions, each shown in the book with its effect):
+
+* ``k_bx, k_by`` -- bearing stiffness, 1e8 N/m, a value typical of rolling bearings in the gear
+  dynamics literature (e.g. Mohammed & Rantatalo 2016, the paper's ref. [14]).
+* ``zeta_mesh`` -- mesh damping ratio 0.1: the paper says only that "high damping ratios" were used;
+  0.1 is the top of the usual 0.05-0.1 range.
+* ``zeta_bearing`` -- bearing damping ratio 0.05.
+* ``damping_form`` -- ``"equivalent-mass"``: C_m = 2 zeta sqrt(K_m m_e), dimensionally a
+  translational damping. ``"as-printed"`` is Eq. (12), C_m = 2 zeta sqrt(K_m (I_p + I_g)).
+* ``friction_torque_sign`` -- ``"dissipative"``: the gear's friction torque sign that makes friction
+  power on the nominal motion non-positive (derived in :mod:`gearlib.friction`).  ``"as-printed"`` is
+  the sign of Eq. (14), which lets friction feed power in during part of each mesh cycle.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any, Literal
+
+__all__ = ["GearParameters", "PARAMETER_NAMES", "parse_assignment"]
+
+DampingForm = Literal["equivalent-mass", "as-printed"]
+FrictionTorqueSign = Literal["dissipative", "as-printed"]
+
+
+def _positive(lo: float = 0.0, hi: float = math.inf, *, closed_lo: bool = False) -> dict[str, Any]:
+    return {"lo": lo, "hi": hi, "closed_lo": closed_lo}
+
+
+@dataclass(frozen=True)
+class GearParameters:
+    """Inputs of the 6-DOF spur-gear model, SI units.
+
+    Attributes
+    ----------
+    z_p, z_g : int
+        Number of teeth of the pinion (driving wheel) and the gear (driven wheel).
+    r_p, r_g : float
+        Pitch radii, m.
+    m_p, m_g : float
+        Masses, kg. Inertias follow from the "solid disc" assumption, I = m r^2 / 2.
+    n_p_rpm : float
+        Nominal pinion speed, rev/min.
+    alpha_deg : float
+        Pressure angle, degrees.
+    h_a : float
+        Addendum (same on both wheels), m.
+    T_p : float
+        Nominal motor torque on the pinion, N m (T_p0 of the motor law, Eq. 19).
+    T_g : float
+        Load torque on the gear, N m.
+    k_fb : float
+        Speed-feedback gain of the motor law T_p(t) = T_p + k_fb (omega_p - dtheta_p/dt), N m s/rad.
+    k_pair : float
+        Mesh stiffness of one tooth pair, N/m.
+    zeta_mesh : float
+        Mesh damping ratio, dimensionless.
+    damping_form : {"equivalent-mass", "as-printed"}
+        How the mesh damping coefficient is formed from ``zeta_mesh``.
+    k_bx, k_by : float
+        Bearing stiffness off (x) and along (y) the line of action, N/m, same for both wheels.
+    zeta_bearing : float
+        Bearing damping ratio; c = 2 zeta_bearing sqrt(k_b m) per wheel and direction.
+    mu0 : float
+        Coulomb friction coefficient, dimensionless; mu = mu0 sgn(V_s).
+    friction_torque_sign : {"dissipative", "as-printed"}
+        Sign of the gear's friction torque (see module docstring).
+    """
+
+    z_p: int = 58
+    z_g: int = 47
+    r_p: float = 40.1e-3
+    r_g: float = 32.5e-3
+    m_p: float = 0.9
+    m_g: float = 0.58
+    n_p_rpm: float = 1485.0
+    alpha_deg: float = 20.0
+    h_a: float = 1.4e-3
+    T_p: float = 36.0
+    T_g: float = 29.2
+    k_fb: float = 10.0
+    k_pair: float = 1.0e7
+    zeta_mesh: float = 0.1
+    damping_form: DampingForm = "equivalent-mass"
+    k_bx: float = 1.0e8
+    k_by: float = 1.0e8
+    zeta_bearing: float = 0.05
+    mu0: float = 0.1
+    friction_torque_sign: FrictionTorqueSign = field(default="dissipative")
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            spec = _SPECS[f.name]
+            value = getattr(self, f.name)
+            if "choices" in spec:
+                if not isinstance(value, str) or value not in spec["choices"]:
+                    raise ValueError(
+                        f"{f.name}={value!r} is invalid: valid values are "
+                        + ", ".join(repr(c) for c in spec["choices"])
+                    )
+                continue
+            _check_number(f.name, value, spec)
+        self._check_geometry()
+
+    def _check_geometry(self) -> None:
+        # Imported here: geometry depends on parameters, not the other way round.
+        from .geometry import contact_path_of
+
+        module_p, module_g = 2 * self.r_p / self.z_p, 2 * self.r_g / self.z_g
+        if abs(module_g / module_p - 1.0) > 0.01:
+            raise ValueError(
+                f"r_g={self.r_g!r} with z_g={self.z_g!r} gives module {module_g * 1e3:.4f} mm but the pinion's "
+                f"is {module_p * 1e3:.4f} mm: meshing wheels need equal modules (valid: within 1 %)"
+            )
+        start_arm, end_arm, eps = contact_path_of(self)
+        if start_arm <= 0.0 or end_arm <= 0.0:
+            raise ValueError(
+                f"h_a={self.h_a!r}: the tip circles reach beyond the base-circle tangent points N1N2 "
+                "(involute interference); reduce h_a (addendum) or change the radii"
+            )
+        if not 1.0 < eps < 2.0:
+            raise ValueError(
+                f"contact ratio {eps:.4f} from (z_p, z_g, r_p, r_g, alpha_deg, h_a) is outside the valid "
+                "range (1, 2) of this two-pair equal-load-sharing model; change h_a (addendum) or the radii"
+            )
+
+    # --- convenience -------------------------------------------------------------------------
+    def replace(self, **changes: Any) -> "GearParameters":
+        """Return a copy with some fields changed (validated like the original)."""
+        return replace(self, **changes)
+
+    def as_dict(self) -> dict[str, Any]:
+        """Field name -> value, in declaration order (the CLI's and the JSON's names)."""
+        return asdict(self)
+
+
+def _check_number(name: str, value: Any, spec: dict[str, Any]) -> None:
+    kind = spec["type"]
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name}={value!r} is invalid: must be a {kind.__name__}, {_range_text(spec)}")
+    if kind is int and (not float(value).is_integer()):
+        raise ValueError(f"{name}={value!r} is invalid: must be an integer, {_range_text(spec)}")
+    v = float(value)
+    lo, hi, closed_lo = spec["lo"], spec["hi"], spec["closed_lo"]
+    ok = math.isfinite(v) and (v >= lo if closed_lo else v > lo) and v < hi
+    if not ok:
+        raise ValueError(f"{name}={value!r} is out of range: valid range is {_range_text(spec)}")
+
+
+def _range_text(spec: dict[str, Any]) -> str:
+    lo_bracket = "[" if spec["closed_lo"] else "("
+    hi = "inf" if math.isinf(spec["hi"]) else f"{spec['hi']:g}"
+    return f"{lo_bracket}{spec['lo']:g}, {hi})"
+
+
+# Valid ranges. Upper bounds only where physics or the model's assumptions require one.
+_SPECS: dict[str, dict[str, Any]] = {
+    "z_p": {"type": int, **_positive(5, 1000, closed_lo=True)},
+    "z_g": {"type": int, **_positive(5, 1000, closed_lo=True)},
+    "r_p": {"type": float, **_positive(0.0, 10.0)},
+    "r_g": {"type": float, **_positive(0.0, 10.0)},
+    "m_p": {"type": float, **_positive()},
+    "m_g": {"type": float, **_positive()},
+    "n_p_rpm": {"type": float, **_positive(0.0, 1.0e5)},
+    "alpha_deg": {"type": float, **_positive(5.0, 45.0, closed_lo=True)},
+    "h_a": {"type": float, **_positive()},
+    "T_p": {"type": float, **_positive()},
+    "T_g": {"type": float, **_positive()},
+    "k_fb": {"type": float, **_positive(0.0, closed_lo=True)},
+    "k_pair": {"type": float, **_positive()},
+    "zeta_mesh": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
+    "damping_form": {"choices": ("equivalent-mass", "as-printed")},
+    "k_bx": {"type": float, **_positive()},
+    "k_by": {"type": float, **_positive()},
+    "zeta_bearing": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
+    "mu0": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
+    "friction_torque_sign": {"choices": ("dissipative", "as-printed")},
+}
+
+PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))
+
+
+def parse_assignment(text: str) -> tuple[str, Any]:
+    """Parse ``NAME=VALUE`` (the CLI's ``--set``) into a field name and a typed value.
+
+    Raises
+    ------
+    ValueError
+        Unknown name, or a value that is not a number for a numeric field; the message names the
+        parameter and its valid range.
+    """
+    if "=" not in text:
+        raise ValueError(f"--set {text!r}: expected NAME=VALUE, NAME one of {', '.join(PARAMETER_NAMES)}")
+    name, raw = (s.strip() for s in text.split("=", 1))
+    if name not in _SPECS:
+        raise ValueError(f"unknown parameter {name!r}: valid names are {', '.join(PARAMETER_NAMES)}")
+    spec = _SPECS[name]
+    if "choices" in spec:
+        return name, raw
+    try:
+        number = float(raw)
+    except ValueError:
+        raise ValueError(
+            f"{name}={raw!r} is not a number: valid range is {_range_text(spec)}"
+        ) from None
+    if spec["type"] is int and number.is_integer():
+        return name, int(number)
+    return name, number

@@ -1,0 +1,220 @@
+"""Time integration of the equations of motion with :func:`scipy.integrate.solve_ivp`.
+
+This is the paper's computation (it used MATLAB's ode15s): start from the static equilibrium and
+integrate through the transient. The right-hand side jumps at every switching instant, so the
+integration is restarted there (:func:`gearlib.mesh.switching_times`); between two switches the
+system is smooth and the Jacobian is the state matrix itself, which is passed to the stiff solvers.
+The full state (all six coordinates and their rates, angles as deviations phi = theta - omega t)
+is integrated, so the result holds every degree of freedom.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .equations import DOF_NAMES
+from .parameters import GearParameters
+from .system import GearSystem, gear_system
+
+__all__ = ["TimeResponse", "SimulationError", "simulate", "static_equilibrium"]
+
+_METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853")
+
+
+class SimulationError(RuntimeError):
+    """The integrator failed or the response grew without bound."""
+
+
+@dataclass(frozen=True)
+class TimeResponse:
+    """Result of :func:`simulate`.
+
+    Attributes
+    ----------
+    params : parameters it was computed from.
+    t : sample times, s (uniform, ``samples_per_period`` per mesh period).
+    displacement : (6, n_t) phi_p, phi_g (rad, deviation from the nominal rotation), y_p, y_g, x_p,
+        x_g (m), in :data:`gearlib.equations.DOF_NAMES` order.
+    velocity : (6, n_t) rates, rad/s and m/s.
+    acceleration : (6, n_t) accelerations, rad/s^2 and m/s^2.
+    mesh_force : (n_t,) N = K_m delta + C_m d(delta)/dt, N.
+    friction_force : (n_t,) F_f on the pinion along x, N.
+    method, rtol : integrator settings used.
+    n_rhs : number of right-hand-side evaluations (cost measure).
+    """
+
+    params: GearParameters
+    t: NDArray[np.float64]
+    displacement: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+    acceleration: NDArray[np.float64]
+    mesh_force: NDArray[np.float64]
+    friction_force: NDArray[np.float64]
+    method: str
+    rtol: float
+    n_rhs: int
+
+    def dof(self, name: str) -> int:
+        """Row index of a degree of freedom (``"y_p"`` etc.)."""
+        return DOF_NAMES.index(name)
+
+    def steady_window(self, n_periods: int) -> slice:
+        """Slice of the last ``n_periods`` whole mesh periods of the samples."""
+        per = round(len(self.t) and (1.0 / (self.t[1] - self.t[0])) / gear_system(self.params).geometry.gmf_hz)
+        n = n_periods * per
+        if n > len(self.t) - 1:
+            raise ValueError(f"n_periods={n_periods} is out of range: the run holds {(len(self.t) - 1) // per}")
+        return slice(len(self.t) - 1 - n, len(self.t) - 1)
+
+
+def _state_scale(sys_: GearSystem) -> NDArray[np.float64]:
+    """Typical size of each full-state component, for absolute tolerances."""
+    p, g = sys_.params, sys_.geometry
+    L = p.T_g / g.r_bg / (g.contact_ratio * p.k_pair)  # static mesh deflection, m
+    W = 2.0 * math.pi * g.gmf_hz
+    pos = np.array([L / g.r_bp, L / g.r_bg, L, L, L, L])
+    return np.concatenate((pos, pos * W))
+
+
+def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float64]:
+    """Equilibrium state of the mean system (K_m = eps k_pair, no friction).
+
+    The mesh force there is T_g / r_bg, the motor runs at the constant speed offset that balances the
+    torques, and the angles are referred to phi_g = 0.
+
+    Returns the full 12-state (or the reduced 11-state with ``full=False``).
+    """
+    if p.k_fb <= 0.0:
+        raise ValueError("k_fb=0: without speed feedback there is no equilibrium; valid range (0, inf)")
+    sys_ = gear_system(p)
+    coeffs = sys_.mean_coefficients()
+    A, b = sys_.state_matrix(coeffs, reduced=True), sys_.forcing(reduced=True)
+    z = np.linalg.solve(A, -b)
+    if not full:
+        return z
+    g = sys_.geometry
+    s, y_p, y_g, x_p, x_g = z[:5]
+    return np.concatenate(([s / g.r_bp, 0.0, y_p, y_g, x_p, x_g], z[5:]))
+
+
+def simulate(
+    p: GearParameters,
+    t_end: float = 0.05,
+    *,
+    method: str = "Radau",
+    rtol: float = 1e-8,
+    samples_per_period: int = 64,
+    initial_state: NDArray[np.float64] | None = None,
+    growth_limit: float = 1e6,
+) -> TimeResponse:
+    """Integrate the equations of motion from the static equilibrium over [0, t_end].
+
+    Parameters
+    ----------
+    p : GearParameters
+    t_end : float
+        Simulated time, s; must cover at least one mesh period.
+    method : {"Radau", "BDF", "LSODA", "RK45", "DOP853"}
+        :func:`scipy.integrate.solve_ivp` method (Radau, BDF and LSODA receive the exact Jacobian).
+    rtol : float
+        Relative tolerance; absolute tolerances are ``rtol`` times each state's typical size.
+    samples_per_period : int
+        Output samples per mesh period (the sampling rate is this times the GMF).
+    initial_state : array, optional
+        Full 12-state at t = 0; default :func:`static_equilibrium`.
+    growth_limit : float
+        Stop with :class:`SimulationError` if any state exceeds this many times its typical size.
+
+    Raises
+    ------
+    ValueError
+        Bad settings. :class:`SimulationError`: failed step or unbounded growth.
+    """
+    from scipy.integrate import solve_ivp
+
+    sys_ = gear_system(p)
+    T = sys_.mesh_period
+    if method not in _METHODS:
+        raise ValueError(f"method={method!r} is invalid: valid values are {', '.join(_METHODS)}")
+    if not (math.isfinite(t_end) and t_end >= T):
+        raise ValueError(f"t_end={t_end!r} is out of range: valid range is [{T:.3g} s (one mesh period), inf)")
+    if not (1e-14 <= rtol <= 1e-2):
+        raise ValueError(f"rtol={rtol!r} is out of range: valid range is [1e-14, 1e-2]")
+    if not isinstance(samples_per_period, int) or samples_per_period < 4:
+        raise ValueError(f"samples_per_period={samples_per_period!r} is invalid: must be an integer >= 4")
+
+    from .mesh import switching_times
+
+    z = static_equilibrium(p) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
+    if z.shape != (12,) or not np.all(np.isfinite(z)):
+        raise ValueError("initial_state must be 12 finite numbers (phi_p, phi_g, y_p, y_g, x_p, x_g, rates)")
+    scale = _state_scale(sys_)
+    atol = rtol * scale
+    dt = T / samples_per_period
+    n_samples = int(math.floor(t_end / dt + 1e-9)) + 1
+    t_samples = np.arange(n_samples) * dt
+    states = np.empty((n_samples, 12))
+    rows = np.empty((n_samples, 12))
+    mus = np.empty(n_samples)
+    A_at = np.empty((n_samples, 12, 12))
+    b_full = sys_.forcing(reduced=False)
+    edges = switching_times(p, t_samples[-1])
+    n_rhs = 0
+    k = 0  # next sample to fill
+    for t0, t1 in zip(edges[:-1], edges[1:]):
+        if t1 - t0 <= 1e-12 * T:
+            continue
+        seg, local_mid = sys_.segment_at(0.5 * (t0 + t1), reduced=False)
+        period_start = 0.5 * (t0 + t1) - local_mid
+        A0 = seg.A_start - (period_start + seg.segment.t_start) * seg.A_rate  # A(t) = A0 + t Ar
+        Ar = seg.A_rate
+
+        def rhs(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
+            return (A0 + t * Ar) @ y + b_full
+
+        def jac(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
+            return A0 + t * Ar
+
+        last = t1 == edges[-1]
+        sel = (t_samples >= t0) & ((t_samples <= t1) if last else (t_samples < t1))
+        t_eval = t_samples[sel]
+        m = t_eval.size
+        t_out = t_eval if (m and t_eval[-1] == t1) else np.append(t_eval, t1)
+        kwargs = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
+        sol = solve_ivp(rhs, (t0, t1), z, method=method, rtol=rtol, atol=atol, t_eval=t_out, **kwargs)
+        if not sol.success:
+            raise SimulationError(f"{method} failed on [{t0:.6g}, {t1:.6g}] s: {sol.message}")
+        n_rhs += sol.nfev
+        z = sol.y[:, -1]
+        if not np.all(np.isfinite(z)) or np.any(np.abs(z) > growth_limit * scale):
+            raise SimulationError(
+                f"response grew beyond {growth_limit:g} times its static size by t = {t1:.6g} s "
+                "(unstable parameters?)"
+            )
+        if m:
+            states[k:k + m] = sol.y[:, :m].T
+            A_at[k:k + m] = A0[None] + t_eval[:, None, None] * Ar[None]
+            rows[k:k + m] = seg.mesh_row
+            mus[k:k + m] = seg.mu
+            k += m
+    if k != n_samples:  # pragma: no cover - guards the sampling bookkeeping
+        raise SimulationError(f"internal error: {k} of {n_samples} samples filled")
+
+    rates = np.einsum("nij,nj->ni", A_at, states) + b_full
+    force = np.einsum("nj,nj->n", rows, states)
+    return TimeResponse(
+        params=p,
+        t=t_samples,
+        displacement=states[:, :6].T,
+        velocity=states[:, 6:].T,
+        acceleration=rates[:, 6:].T,
+        mesh_force=force,
+        friction_force=mus * force,
+        method=method,
+        rtol=rtol,
+        n_rhs=n_rhs,
+    )

@@ -1,0 +1,200 @@
+"""The numeric model: the SymPy derivation turned into fast NumPy functions for one parameter set.
+
+:func:`gear_system` builds a :class:`GearSystem` once per parameter set (cached): the geometry, the
+mesh segments of one period and, on each segment, the state matrix in the form
+
+    A(t) = A_start + (t - t_start) A_rate,
+
+which is exact because the only coefficients that vary inside a segment, the friction torque arms,
+are affine in time (the contact point moves at a constant speed). Every solver works from this.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Callable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .friction import friction_factors, gear_torque_sign
+from .geometry import Geometry, gear_geometry
+from .mesh import MeshSegment, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, mesh_stiffness
+from .parameters import GearParameters
+
+__all__ = ["GearSystem", "SegmentMatrices", "gear_system", "bearing_damping", "parameter_values"]
+
+
+def bearing_damping(p: GearParameters) -> dict[str, float]:
+    """Bearing damping c = 2 zeta_bearing sqrt(k_b m) per wheel and direction, N s/m."""
+    z = p.zeta_bearing
+    return {
+        "c_xp": 2 * z * math.sqrt(p.k_bx * p.m_p),
+        "c_yp": 2 * z * math.sqrt(p.k_by * p.m_p),
+        "c_xg": 2 * z * math.sqrt(p.k_bx * p.m_g),
+        "c_yg": 2 * z * math.sqrt(p.k_by * p.m_g),
+    }
+
+
+def parameter_values(p: GearParameters) -> tuple[float, ...]:
+    """Numeric values of :attr:`SymbolicModel.parameters`, in the same order."""
+    g = gear_geometry(p)
+    c = bearing_damping(p)
+    return (
+        g.I_p, g.I_g, p.m_p, p.m_g, g.r_bp, g.r_bg,
+        p.k_bx, p.k_by, p.k_bx, p.k_by,
+        c["c_xp"], c["c_yp"], c["c_xg"], c["c_yg"],
+        p.T_p, p.T_g, p.k_fb, g.omega_p, gear_torque_sign(p),
+    )
+
+
+@dataclass(frozen=True)
+class _NumericFunctions:
+    A_reduced: Callable[..., NDArray[np.float64]]
+    b_reduced: Callable[..., NDArray[np.float64]]
+    A_full: Callable[..., NDArray[np.float64]]
+    b_full: Callable[..., NDArray[np.float64]]
+    mesh_row_reduced: Callable[..., NDArray[np.float64]]
+    mesh_row_full: Callable[..., NDArray[np.float64]]
+    excitation_reduced: Callable[..., NDArray[np.float64]]
+
+
+@lru_cache(maxsize=1)
+def _numeric_functions() -> _NumericFunctions:
+    import sympy as sp
+
+    from .equations import derive_equations
+
+    sm = derive_equations()
+    args = list(sm.parameters) + list(sm.coefficients)
+
+    def fn(expr: object) -> Callable[..., NDArray[np.float64]]:
+        return sp.lambdify(args, expr, modules="numpy", cse=True)
+
+    return _NumericFunctions(
+        A_reduced=fn(sm.A_reduced),
+        b_reduced=fn(sm.b_reduced),
+        A_full=fn(sm.A_full),
+        b_full=fn(sm.b_full),
+        mesh_row_reduced=fn(sm.mesh_force_row_reduced),
+        mesh_row_full=fn(sm.mesh_force_row_full),
+        excitation_reduced=fn(sm.excitation_reduced),
+    )
+
+
+@dataclass(frozen=True)
+class SegmentMatrices:
+    """State matrices on one mesh segment: A(t) = A_start + (t - t_start) A_rate, b constant.
+
+    ``t`` is the time within the mesh period, s. ``mesh_row`` gives the mesh force N = mesh_row . z
+    (constant on a segment: K_m and C_m are). ``mu`` is F_f / N.
+    """
+
+    segment: MeshSegment
+    A_start: NDArray[np.float64]
+    A_rate: NDArray[np.float64]
+    b: NDArray[np.float64]
+    mesh_row: NDArray[np.float64]
+    mu: float
+
+    def A(self, t_local: float) -> NDArray[np.float64]:
+        return self.A_start + (t_local - self.segment.t_start) * self.A_rate
+
+
+@dataclass(frozen=True)
+class GearSystem:
+    """Numeric model of one parameter set. Build it with :func:`gear_system`.
+
+    Attributes
+    ----------
+    params : the parameters.
+    geometry : derived geometry.
+    segments_reduced, segments_full : per-segment state matrices for the reduced (11) and the full
+        (12) state. Reduced state z = (s, y_p, y_g, x_p, x_g, dphi_p, dphi_g, dy_p, dy_g, dx_p, dx_g),
+        full state z = (phi_p, phi_g, y_p, y_g, x_p, x_g, and their rates); phi = theta - omega t.
+    """
+
+    params: GearParameters
+    geometry: Geometry
+    segments_reduced: tuple[SegmentMatrices, ...]
+    segments_full: tuple[SegmentMatrices, ...]
+
+    @property
+    def mesh_period(self) -> float:
+        return self.geometry.mesh_period
+
+    def coefficients(self, t: ArrayLike) -> tuple[NDArray[np.float64], ...]:
+        """Time-varying coefficients (K_m, C_m, mu, a_p, a_g) at time ``t`` (s)."""
+        k = mesh_stiffness(t, self.params).astype(float)
+        ff = friction_factors(t, self.params)
+        return k, mesh_damping_coefficient(k, self.params), ff.mu, ff.arm_p, ff.arm_g
+
+    def mean_coefficients(self) -> tuple[float, ...]:
+        """Coefficients of the linear mean system: K_m = eps k_pair, matching C_m, no friction."""
+        k = mean_mesh_stiffness(self.params)
+        return k, float(mesh_damping_coefficient(k, self.params)), 0.0, 0.0, 0.0
+
+    def state_matrix(self, coefficients: tuple[float, ...], reduced: bool = True) -> NDArray[np.float64]:
+        fns = _numeric_functions()
+        fn = fns.A_reduced if reduced else fns.A_full
+        return np.asarray(fn(*parameter_values(self.params), *coefficients), dtype=float)
+
+    def forcing(self, reduced: bool = True) -> NDArray[np.float64]:
+        fns = _numeric_functions()
+        fn = fns.b_reduced if reduced else fns.b_full
+        zero = (0.0,) * 5
+        return np.asarray(fn(*parameter_values(self.params), *zero), dtype=float).ravel()
+
+    def mesh_force_row(self, coefficients: tuple[float, ...], reduced: bool = True) -> NDArray[np.float64]:
+        fns = _numeric_functions()
+        fn = fns.mesh_row_reduced if reduced else fns.mesh_row_full
+        return np.asarray(fn(*parameter_values(self.params), *coefficients), dtype=float).ravel()
+
+    def mesh_excitation(self) -> NDArray[np.float64]:
+        """Input vector of a unit mesh force in the reduced first-order form, per N."""
+        fn = _numeric_functions().excitation_reduced
+        return np.asarray(fn(*parameter_values(self.params), *(0.0,) * 5), dtype=float).ravel()
+
+    def segment_at(self, t: float, reduced: bool = True) -> tuple[SegmentMatrices, float]:
+        """Segment matrices and time within the mesh period for an absolute time ``t`` (s).
+
+        Use a time strictly inside a segment (e.g. an interval's midpoint) to pick the segment.
+        """
+        T = self.mesh_period
+        local = t - math.floor(t / T) * T
+        segs = self.segments_reduced if reduced else self.segments_full
+        for s in segs:
+            if local < s.segment.t_end:
+                return s, local
+        return segs[-1], local
+
+
+def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> SegmentMatrices:
+    # The coefficients are affine in t inside a segment; sampling two interior points recovers A(t)
+    # exactly and avoids evaluating at the switching instants themselves (one-sided limits).
+    dt = seg.t_end - seg.t_start
+    t1, t2 = seg.t_start + dt / 3.0, seg.t_start + 2.0 * dt / 3.0
+    c1 = tuple(float(np.asarray(c)) for c in sys_.coefficients(t1))
+    c2 = tuple(float(np.asarray(c)) for c in sys_.coefficients(t2))
+    A1, A2 = sys_.state_matrix(c1, reduced), sys_.state_matrix(c2, reduced)
+    rate = (A2 - A1) / (t2 - t1)
+    return SegmentMatrices(
+        segment=seg,
+        A_start=A1 - (t1 - seg.t_start) * rate,
+        A_rate=rate,
+        b=sys_.forcing(reduced),
+        mesh_row=sys_.mesh_force_row(c1, reduced),
+        mu=c1[2],
+    )
+
+
+@lru_cache(maxsize=64)
+def gear_system(p: GearParameters) -> GearSystem:
+    """Build (once per parameter set) the numeric model used by every solver."""
+    shell = GearSystem(p, gear_geometry(p), (), ())
+    segs = mesh_segments(p)
+    red = tuple(_segment_matrices(shell, s, True) for s in segs)
+    full = tuple(_segment_matrices(shell, s, False) for s in segs)
+    return GearSystem(p, shell.geometry, red, full)

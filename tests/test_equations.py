@@ -1,0 +1,93 @@
+import numpy as np
+import pytest
+import sympy as sp
+
+from gearlib import GearParameters, gear_geometry
+from gearlib.equations import derive_equations, printed_equations
+from gearlib.system import gear_system, parameter_values
+
+
+@pytest.fixture(scope="module")
+def sm():
+    return derive_equations()
+
+
+def _random_values(rng, sm):
+    return {s: float(rng.uniform(0.5, 2.0)) for s in list(sm.parameters) + list(sm.coefficients)}
+
+
+def test_symbolic_matrices_equal_numeric_functions(sm):
+    rng = np.random.default_rng(1)
+    sys_ = gear_system(GearParameters())
+    fns = __import__("gearlib.system", fromlist=["_numeric_functions"])._numeric_functions()
+    for _ in range(5):
+        vals = _random_values(rng, sm)
+        args = [vals[s] for s in list(sm.parameters) + list(sm.coefficients)]
+        for expr, fn in ((sm.A_reduced, fns.A_reduced), (sm.A_full, fns.A_full), (sm.b_full, fns.b_full),
+                         (sm.mesh_force_row_reduced, fns.mesh_row_reduced)):
+            exact = np.array(expr.subs(vals).evalf(), dtype=float)
+            np.testing.assert_allclose(np.asarray(fn(*args), dtype=float).reshape(exact.shape), exact, rtol=1e-12)
+    assert sys_.state_matrix(sys_.mean_coefficients()).shape == (11, 11)
+
+
+def test_mass_matrix_is_diagonal_inertias(sm):
+    I_p, I_g, m_p, m_g = sm.parameters[:4]
+    assert sm.M == sp.diag(I_p, I_g, m_p, m_g, m_p, m_g)
+
+
+def test_derived_equals_printed_except_the_two_errata(sm):
+    t = sm.t
+    derived = [sp.expand(e.lhs - e.rhs) for e in sm.equations]
+    printed = [sp.expand(r) for r in printed_equations()]
+    sigma = sm.parameters[-1]
+    # Eqs. 13, 15, 16 and 18 agree exactly.
+    for i in (0, 2, 3, 5):
+        assert sp.simplify(derived[i] - printed[i]) == 0
+    # Eq. 14 agrees only with sigma = -1 (the printed sign); the dissipative sign is +1.
+    assert sp.simplify(derived[1].subs(sigma, -1) - printed[1]) == 0
+    assert sp.simplify(derived[1].subs(sigma, 1) - printed[1]) != 0
+    # Eq. 17 as printed carries y_p in its bearing terms: replacing y by x there recovers ours.
+    y_p, x_p = sm.coordinates[2], sm.coordinates[4]
+    k_xp, c_xp = sm.parameters[6], sm.parameters[10]
+    fixed = printed[4] - (c_xp * sp.diff(y_p, t) + k_xp * y_p) + (c_xp * sp.diff(x_p, t) + k_xp * x_p)
+    assert sp.simplify(derived[4] - fixed) == 0
+    assert sp.simplify(derived[4] - printed[4]) != 0
+
+
+def test_time_cancels_and_stiffness_factors_through_s(sm):
+    assert not any(e.has(sm.t) for e in sm.K) and not any(e.has(sm.t) for e in sm.f)
+    # The rigid rotation phi_p = r_bg / r_bp phi_g (s = 0) is in the null space of K.
+    r_bp, r_bg = sm.parameters[4], sm.parameters[5]
+    rigid = sp.Matrix([r_bg, r_bp, 0, 0, 0, 0])
+    assert (sm.K * rigid).applyfunc(sp.simplify) == sp.zeros(6, 1)
+    assert (sm.K_reduced * sm.P - sm.K).applyfunc(sp.simplify) == sp.zeros(6, 6)
+
+
+def test_segment_matrices_reproduce_coefficients_at_any_time(params):
+    sys_ = gear_system(params)
+    T = sys_.mesh_period
+    for frac in (0.05, 0.4, 0.79, 0.83, 0.9, 0.97):
+        t = frac * T + 7 * T
+        seg, local = sys_.segment_at(t)
+        coeffs = tuple(float(np.asarray(c)) for c in sys_.coefficients(t))
+        np.testing.assert_allclose(seg.A(local), sys_.state_matrix(coeffs), rtol=1e-9, atol=1e-9)
+
+
+def test_mesh_damping_units_of_eq_12():
+    # Dimensions: C_m must be N s/m = kg/s. sqrt(K m_e) is kg/s; sqrt(K (I_p + I_g)) is kg m / s.
+    from sympy.physics import units as u
+
+    k = u.newton / u.meter
+    consistent = sp.sqrt(k * u.kilogram)
+    printed = sp.sqrt(k * u.kilogram * u.meter**2)
+    target = u.kilogram / u.second
+    assert sp.simplify(u.convert_to(consistent / target, [u.kilogram, u.meter, u.second])) == 1
+    assert sp.simplify(u.convert_to(printed / target, [u.kilogram, u.meter, u.second])) == u.meter
+
+
+def test_parameter_values_order_matches_symbols(params, sm):
+    names = [str(s) for s in sm.parameters]
+    vals = dict(zip(names, parameter_values(params)))
+    g = gear_geometry(params)
+    assert vals["I_p"] == g.I_p and vals["r_bg"] == g.r_bg and vals["k_yp"] == params.k_by
+    assert vals["T_p0"] == params.T_p and vals["sigma"] == 1.0
