@@ -82,15 +82,40 @@ class SteadyState:
         return float(self.peak[DOF_NAMES.index(dof)])
 
 
-def _magnus_hops(
-    A_mid: NDArray[np.float64], A_rate: NDArray[np.float64], b: NDArray[np.float64], h: NDArray[np.float64]
+def _hop_propagators(
+    A_start: NDArray[np.float64], A_rate: NDArray[np.float64], b: NDArray[np.float64],
+    t_start: float, pts: NDArray[np.float64],
 ) -> NDArray[np.float64]:
-    """Augmented Magnus-4 propagators for a batch of hops (shape (n, 12, 12))."""
+    """Augmented propagators [[Phi, c], [0, 1]] for the hops between consecutive points of one segment.
+
+    Constant A (no friction-arm drift): exp(hA) and the forced part from one eigendecomposition,
+    batched over h. Affine A: the Magnus-4 exponent h A_mid + h^3/12 [A_rate, A_mid] per hop.
+    """
+    n = A_start.shape[0]
+    h = np.diff(pts)
+    out = np.zeros((h.size, n + 1, n + 1))
+    out[:, n, n] = 1.0
+    if not A_rate.any():
+        # Decoupled blocks (e.g. the x motion without friction) are propagated separately, so that a
+        # motion that is not excited stays exactly zero.
+        from scipy.sparse.csgraph import connected_components
+
+        _, labels = connected_components((A_start != 0) | (A_start.T != 0), directed=False)
+        for label in np.unique(labels):
+            idx = np.flatnonzero(labels == label)
+            lam, V = np.linalg.eig(A_start[np.ix_(idx, idx)])
+            Vinv = np.linalg.inv(V)
+            e = np.exp(h[:, None] * lam[None, :])
+            phi = (e - 1.0) / lam[None, :]  # lam != 0: no zero root in the reduced state when k_fb > 0
+            out[:, idx[:, None], idx[None, :]] = np.real(np.einsum("ij,hj,jk->hik", V, e, Vinv))
+            out[:, idx, n] = np.real(np.einsum("ij,hj,j->hi", V, phi, Vinv @ b[idx]))
+        return out
     from scipy.linalg import expm
 
-    n = A_mid.shape[-1]
-    comm = A_rate @ A_mid - A_mid @ A_rate
-    omega = np.zeros((len(h), n + 1, n + 1))
+    mids = 0.5 * (pts[:-1] + pts[1:]) - t_start
+    A_mid = A_start[None] + mids[:, None, None] * A_rate[None]
+    comm = np.einsum("ij,hjk->hik", A_rate, A_mid) - np.einsum("hij,jk->hik", A_mid, A_rate)
+    omega = np.zeros_like(out)
     omega[:, :n, :n] = h[:, None, None] * A_mid + (h[:, None, None] ** 3 / 12.0) * comm
     omega[:, :n, n] = h[:, None] * b
     return expm(omega)
@@ -101,8 +126,8 @@ def periodic_steady_state(
     *,
     samples_per_period: int = 128,
     n_harmonics: int = 10,
-    gauss_points: int = 4,
-    max_hop_fraction: float = 1.0 / 64.0,
+    gauss_points: int = 6,
+    max_hop_fraction: float = 1.0 / 16.0,
     check_stability: bool = True,
 ) -> SteadyState:
     """Compute the exact periodic steady state for a parameter set.
@@ -117,7 +142,8 @@ def periodic_steady_state(
     gauss_points : int
         Gauss-Legendre points per quadrature panel.
     max_hop_fraction : float
-        Longest Magnus hop as a fraction of the mesh period.
+        Length of a quadrature panel as a fraction of the mesh period (hops are shorter: they stop at
+        every Gauss node and uniform sample).
     check_stability : bool
         Raise :class:`ParametricInstabilityError` if a Floquet multiplier has modulus >= 1.
 
@@ -171,15 +197,13 @@ def periodic_steady_state(
 
     props = []
     for sm, pts in zip(sys_.segments_reduced, seg_points):
-        h = np.diff(pts)
-        mids = 0.5 * (pts[:-1] + pts[1:])
-        A_mid = np.stack([Sinv @ sm.A(m) @ S for m in mids])
-        props.append(_magnus_hops(A_mid, Sinv @ sm.A_rate @ S, sm.b / scale, h))
+        props.append(_hop_propagators(Sinv @ sm.A_start @ S, Sinv @ sm.A_rate @ S, sm.b / scale,
+                                      sm.segment.t_start, pts))
 
+    hops = np.concatenate(props)
     monodromy = np.eye(N_REDUCED + 1)
-    for P_seg in props:
-        for P in P_seg:
-            monodromy = P @ monodromy
+    for P in hops:
+        monodromy = P @ monodromy
     Phi, c = monodromy[:N_REDUCED, :N_REDUCED], monodromy[:N_REDUCED, N_REDUCED]
     multipliers = np.linalg.eigvals(Phi)
     multipliers = multipliers[np.argsort(-np.abs(multipliers))]
@@ -190,54 +214,53 @@ def periodic_steady_state(
         )
     z = np.linalg.solve(np.eye(N_REDUCED) - Phi, c)
 
-    acc_q, t_q, w_q = [], [], []
-    samples: dict[int, NDArray[np.float64]] = {}
-    acc_s: dict[int, NDArray[np.float64]] = {}
-    force_s: dict[int, float] = {}
-    fric_s: dict[int, float] = {}
-    edge_peaks = np.zeros(6)
-    force_integral = 0.0
-    zt = np.append(z, 1.0)
-    for sm, pts, wts, kind, P_seg in zip(sys_.segments_reduced, seg_points, seg_weights, seg_kind, props):
-        states = [zt]
+    # States at every march point. A segment's first point repeats the previous segment's last one
+    # (same state, other side of the jump), so each segment contributes len(pts) states from len(pts)-1 hops.
+    states = np.empty((hops.shape[0] + len(props), N_REDUCED + 1))
+    zt, row = np.append(z, 1.0), 0
+    for P_seg in props:
+        states[row] = zt
+        row += 1
         for P in P_seg:
-            states.append(P @ states[-1])
-        Z = np.stack(states)[:, :N_REDUCED] * scale  # back to SI
-        A_pts = sm.A_start[None] + (pts - sm.segment.t_start)[:, None, None] * sm.A_rate[None]
-        acc = np.einsum("nij,nj->ni", A_pts, Z)[:, 5:] + sm.b[5:]
-        force = Z @ sm.mesh_row
-        quad = kind == 1
-        acc_q.append(acc[quad])
-        t_q.append(pts[quad])
-        w_q.append(wts[quad])
-        force_integral += float(np.sum(wts[quad] * force[quad]))
-        # One-sided limits at the segment's ends and panel edges belong to the peak.
-        edges = (kind == 0) | (kind == 3) | (np.arange(pts.size) == pts.size - 1)
-        edge_peaks = np.maximum(edge_peaks, np.abs(acc[edges]).max(axis=0))
-        for idx in np.flatnonzero(kind == 2):
-            key = int(round(pts[idx] / (T / samples_per_period)))
-            samples[key], acc_s[key] = Z[idx], acc[idx]
-            force_s[key], fric_s[key] = float(force[idx]), sm.mu * float(force[idx])
-        zt = states[-1]
-
-    if not np.all(np.isfinite(zt)):
+            zt = P @ zt
+            states[row] = zt
+            row += 1
+    if not np.all(np.isfinite(states)):
         raise RuntimeError("periodic solver produced non-finite states; check the parameters")
-    acc_q_arr, t_q_arr, w_q_arr = np.concatenate(acc_q), np.concatenate(t_q), np.concatenate(w_q)
-    k = np.arange(1, n_harmonics + 1)
-    phase = np.exp(-2j * math.pi * np.outer(k, t_q_arr) / T)
-    harmonics = (phase * w_q_arr[None, :]) @ acc_q_arr / T  # (n_harmonics, 6)
+    Z = states[:, :N_REDUCED] * scale  # back to SI
+    pts = np.concatenate(seg_points)
+    wts = np.concatenate(seg_weights)
+    kind = np.concatenate(seg_kind)
+    last = np.zeros(pts.size, dtype=bool)
+    last[np.cumsum([q.size for q in seg_points]) - 1] = True
+    segs = sys_.segments_reduced
+    seg_of = np.repeat(np.arange(len(segs)), [q.size for q in seg_points])
+    A_start = np.stack([sm.A_start for sm in segs])[seg_of]
+    A_rate = np.stack([sm.A_rate for sm in segs])[seg_of]
+    t_local = pts - np.array([sm.segment.t_start for sm in segs])[seg_of]
+    A_pts = A_start + t_local[:, None, None] * A_rate
+    acc = np.einsum("nij,nj->ni", A_pts[:, 5:, :], Z) + np.stack([sm.b[5:] for sm in segs])[seg_of]
+    force = np.einsum("nj,nj->n", np.stack([sm.mesh_row for sm in segs])[seg_of], Z)
+    mu = np.array([sm.mu for sm in segs])[seg_of]
 
-    keys = sorted(samples)
-    acc_uniform = np.stack([acc_s[i] for i in keys]).T
+    quad = kind == 1
+    k = np.arange(1, n_harmonics + 1)
+    phase = np.exp(-2j * math.pi * np.outer(k, pts[quad]) / T)
+    harmonics = (phase * wts[quad][None, :]) @ acc[quad] / T  # (n_harmonics, 6)
+    force_integral = float(np.sum(wts[quad] * force[quad]))
+    # One-sided limits at the segments' ends and panel edges belong to the peak.
+    edges = (kind == 0) | (kind == 3) | last
+    uni = np.flatnonzero(kind == 2)
+    acc_uniform = acc[uni].T
     return SteadyState(
         params=p,
-        t=t_uniform[keys],
-        state=np.stack([samples[i] for i in keys]),
+        t=pts[uni],
+        state=Z[uni],
         acceleration=acc_uniform,
-        mesh_force=np.array([force_s[i] for i in keys]),
-        friction_force=np.array([fric_s[i] for i in keys]),
+        mesh_force=force[uni],
+        friction_force=mu[uni] * force[uni],
         harmonics=harmonics.T,
-        peak=np.maximum(edge_peaks, np.abs(acc_uniform).max(axis=1)),
+        peak=np.maximum(np.abs(acc[edges]).max(axis=0), np.abs(acc_uniform).max(axis=1)),
         mean_mesh_force=force_integral / T,
         floquet_multipliers=multipliers,
     )

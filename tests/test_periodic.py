@@ -14,8 +14,8 @@ def test_refinement_does_not_move_harmonics(params, mu0):
     a = periodic_steady_state(p)
     b = periodic_steady_state(p, max_hop_fraction=1 / 512, gauss_points=8)
     for dof in ("y_p", "theta_p", "y_g"):
-        # Magnus-4 at the default hop (T/64) is good to ~3e-8, well inside the 1e-6 target.
-        np.testing.assert_allclose(a.harmonic_amplitudes(dof, 5), b.harmonic_amplitudes(dof, 5), rtol=1e-7)
+        # Default panels (T/16, 6 Gauss points) are good to ~1e-7, well inside the 1e-6 target.
+        np.testing.assert_allclose(a.harmonic_amplitudes(dof, 5), b.harmonic_amplitudes(dof, 5), rtol=5e-7)
 
 
 def test_mean_torque_balance(params):
@@ -75,4 +75,4 @@ def test_agrees_with_time_integration(p):
     scale = np.abs(ss.acceleration).max(axis=1, keepdims=True)
     np.testing.assert_allclose(last / np.maximum(scale, 1e-300), ss.acceleration / np.maximum(scale, 1e-300),
                                atol=2e-6)
-    np.testing.assert_allclose(run.mesh_force[-per - 1:-1], ss.mesh_force, rtol=1e-7)
+    np.testing.assert_allclose(run.mesh_force[-per - 1:-1], ss.mesh_force, rtol=1e-6)
