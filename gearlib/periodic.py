@@ -25,11 +25,20 @@ from numpy.typing import NDArray
 
 from .equations import DOF_NAMES
 from .parameters import GearParameters
-from .system import gear_system
+from .system import GearSystem, gear_system
 
-__all__ = ["SteadyState", "ParametricInstabilityError", "periodic_steady_state"]
+__all__ = ["SteadyState", "ParametricInstabilityError", "periodic_steady_state", "floquet_multipliers", "is_stable"]
 
 N_REDUCED = 11
+
+
+#: A multiplier this close to the unit circle counts as neutral, i.e. not asymptotically stable.
+NEUTRAL_TOLERANCE = 1e-9
+
+
+def is_stable(spectral_radius: float | NDArray[np.float64]) -> bool | NDArray[np.bool_]:
+    """Asymptotic stability from the largest Floquet multiplier modulus (inside the unit circle)."""
+    return np.asarray(spectral_radius) < 1.0 - NEUTRAL_TOLERANCE
 
 
 class ParametricInstabilityError(RuntimeError):
@@ -121,6 +130,57 @@ def _hop_propagators(
     return expm(omega)
 
 
+def _propagators(
+    sys_: GearSystem, seg_points: list[NDArray[np.float64]]
+) -> tuple[NDArray[np.float64], list[NDArray[np.float64]]]:
+    """Hop propagators of every segment, in a similarity-scaled state (scale returned).
+
+    Scaling: positions in units of the static mesh deflection, rates in units of it times the
+    angular frequency of the torsional mesh mode, so that the matrix exponentials see well-balanced
+    entries at any speed.
+    """
+    p, g = sys_.params, sys_.geometry
+    k_mean = g.contact_ratio * p.k_pair
+    L = p.T_g / g.r_bg / k_mean
+    W = math.sqrt(k_mean / g.equivalent_mass)
+    scale = np.array([L] * 5 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)
+    S, Sinv = np.diag(scale), np.diag(1.0 / scale)
+    props = [
+        _hop_propagators(Sinv @ sm.A_start @ S, Sinv @ sm.A_rate @ S, sm.b / scale, sm.segment.t_start, pts)
+        for sm, pts in zip(sys_.segments_reduced, seg_points)
+    ]
+    return scale, props
+
+
+def _monodromy(
+    props: list[NDArray[np.float64]],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.complex128]]:
+    """Monodromy matrix Phi, forced part c and Floquet multipliers (by decreasing modulus)."""
+    monodromy = np.eye(N_REDUCED + 1)
+    for P in np.concatenate(props):
+        monodromy = P @ monodromy
+    Phi, c = monodromy[:N_REDUCED, :N_REDUCED], monodromy[:N_REDUCED, N_REDUCED]
+    multipliers = np.linalg.eigvals(Phi)
+    return Phi, c, multipliers[np.argsort(-np.abs(multipliers))]
+
+
+def floquet_multipliers(p: GearParameters, hop_fraction: float = 1.0 / 32.0) -> NDArray[np.complex128]:
+    """Floquet multipliers of a parameter set alone (cheaper than a full steady state), sorted by modulus.
+
+    A parameter set is asymptotically stable when all moduli are below 1.
+    """
+    if not 0.0 < hop_fraction <= 0.5:
+        raise ValueError(f"hop_fraction={hop_fraction!r} is out of range: valid range is (0, 0.5]")
+    sys_ = gear_system(p)
+    T = sys_.mesh_period
+    seg_points = [
+        np.linspace(sm.segment.t_start, sm.segment.t_end,
+                    max(1, math.ceil((sm.segment.t_end - sm.segment.t_start) / (hop_fraction * T) - 1e-9)) + 1)
+        for sm in sys_.segments_reduced
+    ]
+    return _monodromy(_propagators(sys_, seg_points)[1])[2]
+
+
 def periodic_steady_state(
     p: GearParameters,
     *,
@@ -187,27 +247,9 @@ def periodic_steady_state(
         seg_weights.append(w[order])
         seg_kind.append(kind[order].astype(int))
 
-    # Similarity scaling: positions in units of the static deflection, rates in units of it times the
-    # mesh angular frequency, so that the matrix exponentials see well-balanced entries.
-    g = sys_.geometry
-    L = p.T_g / g.r_bg / (g.contact_ratio * p.k_pair)
-    W = 2.0 * math.pi * g.gmf_hz
-    scale = np.array([L] * 5 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)
-    S, Sinv = np.diag(scale), np.diag(1.0 / scale)
-
-    props = []
-    for sm, pts in zip(sys_.segments_reduced, seg_points):
-        props.append(_hop_propagators(Sinv @ sm.A_start @ S, Sinv @ sm.A_rate @ S, sm.b / scale,
-                                      sm.segment.t_start, pts))
-
-    hops = np.concatenate(props)
-    monodromy = np.eye(N_REDUCED + 1)
-    for P in hops:
-        monodromy = P @ monodromy
-    Phi, c = monodromy[:N_REDUCED, :N_REDUCED], monodromy[:N_REDUCED, N_REDUCED]
-    multipliers = np.linalg.eigvals(Phi)
-    multipliers = multipliers[np.argsort(-np.abs(multipliers))]
-    if check_stability and np.abs(multipliers[0]) >= 1.0 - 1e-9:
+    scale, props = _propagators(sys_, seg_points)
+    Phi, c, multipliers = _monodromy(props)
+    if check_stability and not is_stable(np.abs(multipliers[0])):
         raise ParametricInstabilityError(
             f"parametric instability: largest Floquet multiplier |lambda| = {abs(multipliers[0]):.6f} >= 1; "
             "no stable periodic response for these parameters"
@@ -216,7 +258,7 @@ def periodic_steady_state(
 
     # States at every march point. A segment's first point repeats the previous segment's last one
     # (same state, other side of the jump), so each segment contributes len(pts) states from len(pts)-1 hops.
-    states = np.empty((hops.shape[0] + len(props), N_REDUCED + 1))
+    states = np.empty((sum(len(P_seg) for P_seg in props) + len(props), N_REDUCED + 1))
     zt, row = np.append(z, 1.0), 0
     for P_seg in props:
         states[row] = zt
