@@ -1,14 +1,19 @@
-# Two entry points do all the set-up on a fresh machine (Python >= 3.11 and make):
-#   make book   - create .venv, install the pinned stack, build the book (HTML in _build/html)
-#   make test   - create .venv, install, run every test (pytest, nbval, strict book build)
+# Two entry points do all the set-up on a fresh machine (Python >= 3.11 and make; as root, apt-get
+# supplies Chromium and npm when they are missing):
+#   make book   - create .venv, install the pinned stack, fetch the offline JavaScript, build the
+#                 book (HTML in _build/html) and print its path
+#   make test   - the same set-up, then every test: pytest on tests/, nbval over book/*.ipynb, the
+#                 strict book build and the headless-browser check of every page, offline
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
+HTML := _build/html
 
-.PHONY: book test test-unit test-notebooks build-book open lab notebooks bench scorecard clean
+.PHONY: book test test-unit test-notebooks test-book test-browser build-book vendor chromium \
+        placeholders open lab notebooks bench scorecard clean
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -17,16 +22,54 @@ $(STAMP): pyproject.toml requirements/lock.txt
 	touch $(STAMP)
 
 book: $(STAMP) build-book
-	@echo "Book built: file://$(CURDIR)/_build/html/index.html"
-	@-$(PY) -m webbrowser -t "file://$(CURDIR)/_build/html/index.html" >/dev/null 2>&1 || true
+	@echo "Book built: file://$(CURDIR)/$(HTML)/index.html"
+	@-$(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)/index.html" >/dev/null 2>&1 || true
 
-build-book: $(STAMP)
-	$(VENV)/bin/jupyter-book build . -W -n --keep-going
+# MathJax, RequireJS and the ipywidgets html-manager, fetched from the npm registry into the
+# git-ignored book/_static_vendor/ so that the built pages need no internet (see _config.yml).
+vendor:
+	@command -v npm >/dev/null || (apt-get update && apt-get install -y npm)
+	scripts/vendor_assets.sh
 
-test: $(STAMP) test-unit
+# Strict build: every notebook re-executed (execute_notebooks: force), every page re-read (--all),
+# any warning fails the build (-W -n), all warnings reported at once (--keep-going).
+build-book: $(STAMP) vendor
+	@start=$$(date +%s); \
+	$(VENV)/bin/jupyter-book build --all . -W -n --keep-going || exit 1; \
+	echo "book build: $$(( $$(date +%s) - start )) s"
+
+test: $(STAMP) test-unit test-notebooks test-book
 
 test-unit: $(STAMP)
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q tests --ignore=tests/test_book_browser.py
+
+# Every stored notebook output must be reproduced by a fresh run (cells tagged
+# nbval-ignore-output excepted). book/ is given explicitly; _build is never collected.
+test-notebooks: $(STAMP)
+	$(PY) -m pytest -q -p no:cacheprovider --nbval book/ \
+	    --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-cell-timeout=300 \
+	    -o norecursedirs="_static_vendor .ipynb_checkpoints _build"
+
+test-book: build-book test-browser
+
+# Headless Chromium, network blocked, over every page of the built book (builds it if missing).
+test-browser: $(STAMP) chromium
+	@test -f $(HTML)/index.html || $(MAKE) build-book
+	$(PY) -m pytest -q -p no:cacheprovider tests/test_book_browser.py
+
+chromium:
+	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)
+
+# Re-execute every chapter in place (after a change in gearlib), storing outputs and widget state.
+notebooks: $(STAMP)
+	@for nb in book/*.ipynb; do \
+	    echo "executing $$nb"; \
+	    $(VENV)/bin/jupyter execute --inplace --timeout=600 "$$nb" || exit 1; \
+	done
+
+# A placeholder notebook for every chapter of _toc.yml that does not exist yet (never overwrites).
+placeholders: $(STAMP)
+	$(PY) scripts/placeholder_chapters.py
 
 scorecard: $(STAMP)
 	$(PY) -m gearlib scorecard
@@ -36,4 +79,4 @@ lab: $(STAMP)
 	$(VENV)/bin/jupyter lab book/
 
 clean:
-	rm -rf _build .pytest_cache
+	rm -rf _build .pytest_cache book/_static_vendor

@@ -1,0 +1,78 @@
+# Jupyter Book 1.x configuration.  Build: jupyter-book build . -W -n --keep-going  (or `make book`)
+title: "Friction in a spur-gear pair: an executable reproduction"
+author: gearlib contributors
+copyright: "2026"
+logo: ""
+
+# Build only the files listed in _toc.yml; never read the virtual environment, the build output,
+# the tests or the vendored JavaScript as book sources.
+only_build_toc_files: true
+exclude_patterns:
+  - _build
+  - .venv
+  - README.md
+  - tests
+  - "**.ipynb_checkpoints"
+  - book/_static_vendor
+  - scripts
+  - gearlib
+  - requirements
+  - "*.egg-info"
+  - ".*"
+  - "*.md"
+
+execute:
+  # Every notebook is re-run at every build, so a change in gearlib always shows in the book.
+  execute_notebooks: force
+  timeout: 120
+  raise_on_error: true
+  allow_errors: false
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+  myst_dmath_double_inline: true
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  extra_footer: "Reproduction of Hamad, Brethee &amp; Ibrahim (2021) with the <code>gearlib</code> package. Renders offline."
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  thebe: false
+
+latex:
+  latex_engine: xelatex
+
+sphinx:
+  extra_extensions:
+    - sphinx_exercise
+    - sphinxcontrib.bibtex
+  config:
+    # sphinxcontrib.bibtex is added by Jupyter Book when bibtex_bibfiles is set.
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "Eq. {number}"
+    # Offline rendering: scripts/vendor_assets.sh (run by `make book`/`make test`) fetches MathJax,
+    # RequireJS and the ipywidgets html-manager into book/_static_vendor/offline/, which is served
+    # as _build/html/_static/offline/.  Nothing is loaded from a CDN.
+    html_static_path:
+      - book/_static_vendor
+    mathjax_path: offline/mathjax/tex-mml-chtml.js
+    nb_ipywidgets_js:
+      offline/requirejs/require.js: {}
+      offline/html-manager/embed-amd.js: {}
+    nb_execution_show_tb: true

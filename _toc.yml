@@ -1,0 +1,17 @@
+# Table of contents (Jupyter Book 1.x, sphinx-external-toc).  Chapters are numbered.
+format: jb-book
+root: book/preface
+options:
+  numbered: true
+chapters:
+  - file: book/gear_pair
+  - file: book/mesh_stiffness
+  - file: book/friction
+  - file: book/equations
+  - file: book/linear_modes
+  - file: book/time_response
+  - file: book/spectra
+  - file: book/beyond
+  - file: book/scorecard
+  - file: book/gaps
+  - file: book/bibliography

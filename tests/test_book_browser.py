@@ -1,0 +1,237 @@
+"""Open every page of the built book in headless Chromium with the network blocked.
+
+The book must read offline: formulas typeset by the local MathJax, every image present and
+decodable, no error output or traceback, and every embedded widget drawn by the local
+@jupyter-widgets/html-manager.  The test needs the built book (``make test`` builds it first); it
+fails, it does not skip, when ``_build/html`` or Chromium is missing.
+
+Environment variables:
+    BOOK_HTML_DIR  the built HTML folder (default: <repo>/_build/html)
+    CHROMIUM       the browser executable (default: chromium, chromium-browser or google-chrome on PATH)
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import os
+import shutil
+import subprocess
+import tempfile
+import urllib.parse
+from concurrent.futures import ThreadPoolExecutor
+from functools import lru_cache
+from pathlib import Path
+
+import pytest
+import yaml
+from bs4 import BeautifulSoup
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
+VIRTUAL_TIME_BUDGET_MS = 15000
+BROWSER_TIMEOUT_S = 180
+
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+    # Every host name fails to resolve: any attempt to reach a CDN fails as it would offline.
+    "--host-resolver-rules=MAP * ~NOTFOUND",
+    f"--virtual-time-budget={VIRTUAL_TIME_BUDGET_MS}",
+]
+
+
+def toc_pages() -> list[str]:
+    """Docnames of every page listed in _toc.yml, in order."""
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    pages = [toc["root"]]
+
+    def walk(entries):
+        for entry in entries or []:
+            if "file" in entry:
+                pages.append(entry["file"])
+            walk(entry.get("sections"))
+            for part in entry.get("parts", []) if "parts" in entry else []:
+                walk(part.get("chapters"))
+
+    walk(toc.get("chapters"))
+    for part in toc.get("parts", []):
+        walk(part.get("chapters"))
+    return [str(Path(p).with_suffix("")) for p in pages]
+
+
+PAGES = toc_pages()
+
+
+def chromium() -> str:
+    for name in [os.environ.get("CHROMIUM"), "chromium", "chromium-browser", "google-chrome"]:
+        if name and shutil.which(name):
+            return shutil.which(name)
+    pytest.fail("Chromium not found: install it (apt-get install -y chromium) or set CHROMIUM")
+
+
+def page_path(docname: str) -> Path:
+    return HTML_DIR / f"{docname}.html"
+
+
+def dump_dom(path: Path) -> str:
+    """The page's DOM after its scripts ran (MathJax, widget manager), network blocked."""
+    with tempfile.TemporaryDirectory(prefix="book-chromium-") as profile:
+        cmd = [chromium(), *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--dump-dom",
+               path.resolve().as_uri()]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=BROWSER_TIMEOUT_S)
+    if proc.returncode != 0 or "<html" not in proc.stdout:
+        pytest.fail(f"chromium failed on {path} (exit {proc.returncode}):\n{proc.stderr[-2000:]}")
+    return proc.stdout
+
+
+@lru_cache(maxsize=1)
+def all_doms() -> dict[str, str]:
+    """Render every built page once, two browsers at a time (CI has two cores)."""
+    existing = [d for d in PAGES if page_path(d).is_file()]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        doms = pool.map(lambda d: dump_dom(page_path(d)), existing)
+        return dict(zip(existing, doms))
+
+
+def rendered(docname: str) -> tuple[BeautifulSoup, BeautifulSoup]:
+    """(static HTML as built, DOM after the browser ran the page) for one page."""
+    path = page_path(docname)
+    assert HTML_DIR.is_dir(), f"{HTML_DIR} is missing: build the book first (make build-book)"
+    assert path.is_file(), f"{path} is missing: the page in _toc.yml was not built"
+    source = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
+    dom = BeautifulSoup(all_doms()[docname], "html.parser")
+    return source, dom
+
+
+def main_content(soup: BeautifulSoup):
+    """The article body (skips the navigation sidebar and the header)."""
+    return soup.find("article") or soup.find(attrs={"role": "main"}) or soup
+
+
+def test_book_is_built():
+    assert HTML_DIR.is_dir(), f"{HTML_DIR} is missing: build the book first (make build-book)"
+    missing = [d for d in PAGES if not page_path(d).is_file()]
+    assert not missing, f"pages in _toc.yml without built HTML: {missing}"
+
+
+def test_offline_assets_are_local():
+    """The configured MathJax, RequireJS and html-manager are files inside the build."""
+    offline = HTML_DIR / "_static" / "offline"
+    for rel in ["mathjax/tex-mml-chtml.js", "requirejs/require.js", "html-manager/embed-amd.js"]:
+        assert (offline / rel).is_file(), f"{offline / rel} missing: run scripts/vendor_assets.sh"
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_no_remote_scripts_or_styles(docname):
+    """No page loads a script or stylesheet from the internet."""
+    source, _ = rendered(docname)
+    remote_prefixes = ("http:", "https:", "//")
+    remote = [t["src"] for t in source.find_all("script", src=True)
+              if t["src"].startswith(remote_prefixes)]
+    remote += [t["href"] for t in source.find_all("link", href=True)
+               if t["href"].startswith(remote_prefixes)
+               and {"stylesheet", "preload", "modulepreload"} & set(t.get("rel", []))]
+    assert not remote, f"{docname} loads remote assets: {remote}"
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_formulas_typeset(docname):
+    """Every math element of the page is typeset by MathJax, without input errors."""
+    source, dom = rendered(docname)
+    n_math = len(main_content(source).select(".math"))
+    dom_math = main_content(dom).select(".math")
+    untypeset = [m.get_text()[:80] for m in dom_math if m.find("mjx-container") is None]
+    if n_math:
+        assert dom.find("mjx-container") is not None, (
+            f"{docname}: {n_math} formulas but no <mjx-container>: MathJax did not load offline"
+        )
+    assert not untypeset, f"{docname}: formulas left as raw TeX: {untypeset[:5]}"
+    errors = [e.get_text()[:80] for e in dom.find_all("mjx-merror")]
+    assert not errors, f"{docname}: MathJax input errors: {errors[:5]}"
+
+
+def _decode_image(src: str, page: Path) -> Image.Image | None:
+    """Open the image an <img src> points at; None for SVG (checked for an <svg> root)."""
+    if src.startswith("data:"):
+        header, _, payload = src.partition(",")
+        data = base64.b64decode(payload) if ";base64" in header else urllib.parse.unquote_to_bytes(payload)
+        if "svg" in header:
+            assert b"<svg" in data, "SVG data URI without an <svg> element"
+            return None
+        return Image.open(io.BytesIO(data))
+    parsed = urllib.parse.urlparse(src)
+    assert parsed.scheme in ("", "file"), f"remote image {src}"
+    target = (page.parent / urllib.parse.unquote(parsed.path)).resolve()
+    assert target.is_file(), f"image file {target} does not exist"
+    if target.suffix.lower() == ".svg":
+        assert b"<svg" in target.read_bytes(), f"{target} is not an SVG"
+        return None
+    return Image.open(target)
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_images_present_and_loadable(docname):
+    """Every image in the rendered page (figures and widget outputs) decodes to a real picture."""
+    source, dom = rendered(docname)
+    n_source = len(main_content(source).find_all("img"))
+    imgs = main_content(dom).find_all("img")
+    assert len(imgs) >= n_source, f"{docname}: {n_source} images built, {len(imgs)} in the DOM"
+    bad = []
+    for img in imgs:
+        src = img.get("src", "")
+        try:
+            assert src, "empty src"
+            picture = _decode_image(src, page_path(docname))
+            if picture is not None:
+                picture.load()
+                assert picture.width > 1 and picture.height > 1, "empty picture"
+        except Exception as exc:  # noqa: BLE001 - report every broken image at once
+            bad.append(f"{src[:60]}...: {exc}")
+    assert not bad, f"{docname}: broken images: {bad}"
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_no_error_output(docname):
+    """No traceback, no error or stderr cell output in the page."""
+    _, dom = rendered(docname)
+    body = main_content(dom)
+    text = body.get_text(" ")
+    assert "Traceback" not in text, f"{docname}: a traceback is shown in the page"
+    errors = body.select(".output.traceback, .output.error, .output.stderr")
+    assert not errors, (
+        f"{docname}: error/stderr output cells: {[e.get_text()[:120] for e in errors[:3]]}"
+    )
+    # sphinx renders problems it could not resolve as visible "system-message" boxes
+    assert not body.select(".system-message"), f"{docname}: Sphinx system message in the page"
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_widgets_rendered(docname):
+    """Every embedded widget view is drawn by the local html-manager."""
+    source, dom = rendered(docname)
+    views = source.find_all("script", type="application/vnd.jupyter.widget-view+json")
+    if not views:
+        return
+    assert source.find("script", type="application/vnd.jupyter.widget-state+json"), (
+        f"{docname}: widget views but no saved widget state"
+    )
+    dom_views = dom.find_all("script", type="application/vnd.jupyter.widget-view+json")
+    not_drawn = []
+    for view in dom_views:
+        container = view.parent
+        drawn = container.select(".jupyter-widgets, [class*='widget-']")
+        if not drawn:
+            not_drawn.append(view.get_text()[:80])
+    assert dom_views, f"{docname}: widget views vanished from the DOM"
+    assert not not_drawn, f"{docname}: {len(not_drawn)} of {len(dom_views)} widgets not drawn offline"
+    failed = [e.get_text()[:80] for e in dom.select(".jupyter-widgets .widget-error, .jupyter-widgets-error-widget")]
+    assert not failed, f"{docname}: widgets failed to render: {failed}"
