@@ -1,0 +1,5 @@
+"""Figure functions: one per figure of the paper (and of the book), grouped by chapter topic.
+
+Every function takes a result or parameters and an optional Matplotlib ``Axes``/``Figure`` and
+returns the ``Figure``. They draw; they compute nothing the model core does not already provide.
+"""

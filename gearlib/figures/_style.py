@@ -1,0 +1,45 @@
+"""Shared look of the book's figures (one place for colours, sizes and axis labels)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg", force=False)  # headless default; Jupyter's inline backend overrides it
+
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+#: Colours used consistently across chapters.
+COLORS = {
+    "without": "#1f77b4",  # without friction
+    "with": "#d62728",  # with friction
+    "pinion": "#2ca02c",
+    "gear": "#9467bd",
+    "paper": "#7f7f7f",
+    "mode": "#ff7f0e",
+}
+#: Axis labels with units, in the paper's symbols.
+LABELS = {
+    "t_ms": "time $t$ (ms)",
+    "t_T": "time $t/T_m$ (mesh periods)",
+    "f_hz": "frequency $f$ (Hz)",
+    "K_m": "mesh stiffness $K_m$ (N/m)",
+    "a_y": r"pinion acceleration $\ddot y_p$ (m/s$^2$)",
+    "a_x": r"pinion acceleration $\ddot x_p$ (m/s$^2$)",
+}
+
+
+def new_axes(ax: Axes | None = None, *, figsize: tuple[float, float] = (7.0, 3.2), **kw: Any) -> tuple[Figure, Axes]:
+    """Return (figure, axes): the given axes and its figure, or a fresh single-axes figure."""
+    if ax is not None:
+        return ax.figure, ax  # type: ignore[return-value]
+    fig, ax = plt.subplots(figsize=figsize, layout="constrained", **kw)
+    return fig, ax
+
+
+def new_figure(nrows: int, ncols: int, *, figsize: tuple[float, float], **kw: Any) -> tuple[Figure, Any]:
+    """A fresh constrained-layout figure with a grid of axes."""
+    return plt.subplots(nrows, ncols, figsize=figsize, layout="constrained", **kw)

@@ -1,0 +1,46 @@
+"""The one mechanism all widget builders share."""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import ipywidgets as w
+import matplotlib.pyplot as plt
+from IPython.display import display
+from matplotlib.figure import Figure
+
+from ..parameters import GearParameters
+
+
+def parameter_widget(
+    controls: dict[str, w.ValueWidget],
+    draw: Callable[[GearParameters], Figure],
+    base: GearParameters | None = None,
+) -> w.VBox:
+    """Build a widget: each control sets the parameter of its key; every change redraws ``draw(params)``.
+
+    A bad combination (e.g. an addendum that gives a contact ratio above 2) shows the model's
+    ``ValueError`` message in place of the figure instead of raising in the event loop.
+    """
+    base = GearParameters() if base is None else base
+    out = w.Output()
+    status = w.HTML()
+
+    def redraw(*_: Any) -> None:
+        try:
+            p = base.replace(**{name: c.value for name, c in controls.items()})
+        except ValueError as exc:
+            status.value = f"<b>Invalid input:</b> {exc}"
+            return
+        status.value = ""
+        fig = draw(p)
+        with out:
+            out.clear_output(wait=True)
+            display(fig)
+        plt.close(fig)
+
+    for c in controls.values():
+        c.continuous_update = False
+        c.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox(list(controls.values()), layout=w.Layout(flex_flow="row wrap")), status, out])
