@@ -13,8 +13,12 @@ law of Eq. (19), ``k_fb = 10 N m s/rad``.
 
 Not given by the paper (assumptions, each shown in the book with its effect):
 
-* ``k_bx, k_by`` -- bearing stiffness, 1e8 N/m, a value typical of rolling bearings in the gear
-  dynamics literature (e.g. Mohammed & Rantatalo 2016, the paper's ref. [14]).
+* ``k_bx = 3.6e7 N/m, k_by = 7.1e7 N/m`` -- bearing stiffness off and along the line of action,
+  identified from the paper's two reported frequencies (1st mode 921.5 Hz; "fifth mode" 1255 Hz read
+  as the 5th entry of a state-space eigenvalue list, i.e. the 3rd mode) by
+  :func:`gearlib.identification.fit_bearing_stiffness`, rounded to two digits. Read as the 5th mode
+  proper, no bearing stiffness fits (see :mod:`gearlib.identification`). Typical literature values
+  are of order 1e8 N/m (e.g. Mohammed & Rantatalo 2016, the paper's ref. [14]).
 * ``zeta_mesh`` -- mesh damping ratio 0.1: the paper says only that "high damping ratios" were used;
   0.1 is the top of the usual 0.05-0.1 range.
 * ``zeta_bearing`` -- bearing damping ratio 0.05.
@@ -97,8 +101,8 @@ class GearParameters:
     k_pair: float = 1.0e7
     zeta_mesh: float = 0.1
     damping_form: DampingForm = "equivalent-mass"
-    k_bx: float = 1.0e8
-    k_by: float = 1.0e8
+    k_bx: float = 3.6e7
+    k_by: float = 7.1e7
     zeta_bearing: float = 0.05
     mu0: float = 0.1
     friction_torque_sign: FrictionTorqueSign = field(default="dissipative")

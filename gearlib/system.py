@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from typing import Callable
 
 import numpy as np
@@ -112,14 +112,18 @@ class GearSystem:
     params : the parameters.
     geometry : derived geometry.
     segments_reduced, segments_full : per-segment state matrices for the reduced (11) and the full
-        (12) state. Reduced state z = (s, y_p, y_g, x_p, x_g, dphi_p, dphi_g, dy_p, dy_g, dx_p, dx_g),
+        (12) state (the latter built on first use). Reduced state z = (s, y_p, y_g, x_p, x_g, dphi_p, dphi_g, dy_p, dy_g, dx_p, dx_g),
         full state z = (phi_p, phi_g, y_p, y_g, x_p, x_g, and their rates); phi = theta - omega t.
     """
 
     params: GearParameters
     geometry: Geometry
     segments_reduced: tuple[SegmentMatrices, ...]
-    segments_full: tuple[SegmentMatrices, ...]
+
+    @cached_property
+    def segments_full(self) -> tuple[SegmentMatrices, ...]:
+        """Segment matrices of the full 12-state (built on first use: only time integration needs them)."""
+        return tuple(_segment_matrices(self, s.segment, False) for s in self.segments_reduced)
 
     @property
     def mesh_period(self) -> float:
@@ -193,8 +197,6 @@ def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> Segm
 @lru_cache(maxsize=64)
 def gear_system(p: GearParameters) -> GearSystem:
     """Build (once per parameter set) the numeric model used by every solver."""
-    shell = GearSystem(p, gear_geometry(p), (), ())
-    segs = mesh_segments(p)
-    red = tuple(_segment_matrices(shell, s, True) for s in segs)
-    full = tuple(_segment_matrices(shell, s, False) for s in segs)
-    return GearSystem(p, shell.geometry, red, full)
+    shell = GearSystem(p, gear_geometry(p), ())
+    red = tuple(_segment_matrices(shell, s, True) for s in mesh_segments(p))
+    return GearSystem(p, shell.geometry, red)

@@ -29,7 +29,7 @@ def test_first_harmonic_peaks_near_a_resonance_speed(params):
 def test_stability_map_finds_the_parametric_instability():
     # Without mesh damping and with light bearing damping, GMF near twice a natural frequency pumps
     # the mode (principal parametric resonance).
-    base = GearParameters(zeta_mesh=0.0, zeta_bearing=0.002)
+    base = GearParameters(zeta_mesh=0.0, zeta_bearing=0.002, k_bx=1e8, k_by=1e8)
     sm = stability_map(base, [1485.0, 1650.0], "mu0", [0.0])
     assert not sm.unstable[0, 0] and sm.unstable[0, 1]
     # damping removes it

@@ -1,0 +1,132 @@
+"""Benchmark: exact periodic steady state vs time integration through the transient.
+
+For the default parameters, with and without friction, the steady-state harmonics of the pinion's
+accelerations (y_p, x_p, theta_p at 1-3 x GMF) are computed three ways:
+
+* ``periodic``: gearlib.periodic.periodic_steady_state (Floquet / monodromy, one mesh period);
+* ``LSODA`` and ``Radau``: gearlib.simulation.simulate over 0.5 s from the static equilibrium,
+  restarted at every switching instant, harmonics from the last 20 mesh periods.
+
+Each integrator runs at the loosest tolerance (from a ladder) whose harmonics agree with the exact
+orbit sampled the same way to 1e-6 relative. Times are medians of repeated runs; ratios are to LSODA
+measured in the same run; peak memory is from tracemalloc. Usage::
+
+    .venv/bin/python benchmarks/bench_steady_state.py [--repeats N] [--t-end S]
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import time
+import tracemalloc
+
+import numpy as np
+
+from gearlib import GearParameters, gear_geometry
+from gearlib.periodic import periodic_steady_state
+from gearlib.simulation import simulate
+from gearlib.spectra import harmonic_amplitudes
+from gearlib.sweep import speed_sweep
+
+DOFS = ("y_p", "x_p", "theta_p")
+PER = 32  # samples per mesh period, for both the orbit and the runs
+TOL_LADDER = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11)
+
+
+def orbit_harmonics(p: GearParameters) -> np.ndarray:
+    ss = periodic_steady_state(p, samples_per_period=PER)
+    g = gear_geometry(p)
+    return np.array([harmonic_amplitudes(ss.acceleration[i], g.mesh_period / PER, g.gmf_hz) for i in (2, 4, 0)])
+
+
+def run_harmonics(p: GearParameters, method: str, rtol: float, t_end: float) -> np.ndarray:
+    run = simulate(p, t_end=t_end, method=method, rtol=rtol, samples_per_period=PER)
+    g = gear_geometry(p)
+    w = run.steady_window(20)
+    return np.array([harmonic_amplitudes(run.acceleration[run.dof(d)][w], g.mesh_period / PER, g.gmf_hz)
+                     for d in DOFS])
+
+
+def rel_error(h: np.ndarray, ref: np.ndarray) -> float:
+    scale = np.maximum(np.abs(ref), 1e-9 * np.abs(ref).max())
+    mask = np.abs(ref) > 1e-9 * np.abs(ref).max()
+    return float(np.max(np.abs(h - ref)[mask] / scale[mask])) if mask.any() else float(np.abs(h).max())
+
+
+def timed(fn, repeats: int) -> tuple[float, float]:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    tracemalloc.start()
+    fn()
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return statistics.median(times), peak / 2**20
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--t-end", type=float, default=0.5)
+    args = ap.parse_args()
+    print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
+          f"numpy {np.__version__}; t_end = {args.t_end} s, repeats = {args.repeats}")
+    rows = []
+    for label, p in (("without friction", GearParameters(mu0=0.0)), ("with friction", GearParameters())):
+        ref = orbit_harmonics(p)
+        periodic_steady_state(p)  # warm-up: derivation and lambdify
+        t_per, m_per = timed(lambda: periodic_steady_state(p), max(50, args.repeats))
+        results = {"periodic": (t_per, m_per, rel_error(ref, ref), None)}
+        for method in ("LSODA", "Radau"):
+            chosen = None
+            for rtol in TOL_LADDER:  # tolerance search on a shorter run (the transient is over by 0.04 s)
+                if rel_error(run_harmonics(p, method, rtol, 0.06), ref) <= 1e-6:
+                    chosen = rtol
+                    break
+            if chosen is None:
+                results[method] = (float("nan"), float("nan"), float("nan"), None)
+                continue
+            err = rel_error(run_harmonics(p, method, chosen, args.t_end), ref)
+            t_m, mem = timed(lambda: simulate(p, t_end=args.t_end, method=method, rtol=chosen,
+                                              samples_per_period=PER), args.repeats)
+            results[method] = (t_m, mem, err, chosen)
+        t_lsoda = results["LSODA"][0]
+        for name, (t_m, mem, err, rtol) in results.items():
+            rows.append((label, name, rtol, t_m, t_lsoda / t_m, mem, err))
+    print("| case | method | rtol | median time (s) | speed-up vs LSODA | peak memory (MiB) | max rel. error of harmonics |")
+    print("|---|---|---|---|---|---|---|")
+    for label, name, rtol, t_m, ratio, mem, err in rows:
+        rt = "-" if rtol is None else f"{rtol:g}"
+        print(f"| {label} | {name} | {rt} | {t_m:.4g} | {ratio:.1f}x | {mem:.1f} | {err:.1e} |")
+
+    p = GearParameters()
+    speeds = np.linspace(200.0, 3000.0, 500)
+    t0 = time.perf_counter()
+    sw = speed_sweep(p, speeds)
+    t_sweep = time.perf_counter() - t0
+    print(f"\n500-speed sweep (200-3000 rpm, with friction): {t_sweep:.2f} s "
+          f"({1e3 * t_sweep / speeds.size:.1f} ms per speed; {int((~sw.stable).sum())} unstable speeds)")
+
+    try:
+        from gearlib.widgets.response import time_response_widget
+    except ImportError:  # pragma: no cover - the widget module is part of the book
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    box = time_response_widget()
+    slider = next(c for c in box.children[0].children if getattr(c, "description", "").startswith("mu"))
+    times = []
+    for v in (0.05, 0.15, 0.1, 0.2, 0.12):
+        t0 = time.perf_counter()
+        slider.value = v
+        times.append(time.perf_counter() - t0)
+    print(f"time-response widget update (compute + redraw), median of 5: {1e3 * statistics.median(times):.0f} ms")
+
+
+if __name__ == "__main__":
+    main()
