@@ -145,7 +145,7 @@ def sliding_velocity_figure(p: GearParameters, n_periods: float = 1.0, fig: Figu
     for i in range(vs.shape[0]):
         col = COLORS["without"] if i == 0 else COLORS["with"]
         a1.plot(x, vs[i], color=col, **PAIR_STYLES[i], label=f"$V_{{s,{i}}}$ (pair {i})")
-        a2.plot(x, mu[i], color=col, **PAIR_STYLES[i], label=f"$\\mu_{i}$ (pair {i})")
+        a2.plot(x, mu[i], color=col, **PAIR_STYLES[i], label=f"$\\mu$ of pair {i}")
     a1.axhline(0.0, color="k", lw=0.6)
     a2.axhline(0.0, color="k", lw=0.6)
     for a in (a1, a2):
