@@ -1,0 +1,393 @@
+"""Figures of the chapters "Time response" and "Spectra" (the paper's Figs. 7-11).
+
+Every function takes results of the solvers -- a :class:`gearlib.simulation.TimeResponse` from
+:func:`gearlib.simulation.simulate` or a :class:`gearlib.periodic.SteadyState` from
+:func:`gearlib.periodic.periodic_steady_state` -- and returns a Matplotlib ``Figure``. A steady
+state is one mesh period long; it is repeated to show several periods. From a time response, the
+steady-state part is its last whole mesh periods (:meth:`TimeResponse.steady_window`).
+
+Accelerations are in m/s^2 (the paper gives no unit; see the chapter "Time response").
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Union
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import NDArray
+
+from ..equations import DOF_NAMES
+from ..geometry import gear_geometry
+from ..periodic import SteadyState
+from ..scorecard import PAPER
+from ..simulation import TimeResponse
+from ..spectra import amplitude_spectrum, harmonic_amplitudes
+from ._style import COLORS, LABELS, new_axes, new_figure
+
+__all__ = [
+    "time_response_figure",
+    "transient_figure",
+    "periodic_check_figure",
+    "spectrum_figure",
+    "harmonic_bars_figure",
+    "message_figure",
+]
+
+Result = Union[SteadyState, TimeResponse]
+MS = 1e3  # s -> ms
+_DOF_LABEL = {"y_p": LABELS["a_y"], "x_p": LABELS["a_x"]}
+_DOF_SHORT = {"y_p": "Y", "x_p": "X"}
+
+
+# --- small helpers (presentation only) ----------------------------------------------------------
+def _check_result(result: object, name: str) -> Result:
+    if not isinstance(result, (SteadyState, TimeResponse)):
+        raise ValueError(f"{name} must be a SteadyState or a TimeResponse, got {type(result).__name__}")
+    return result  # type: ignore[return-value]
+
+
+def _check_dofs(dofs: Sequence[str]) -> tuple[str, ...]:
+    dofs = tuple(dofs)
+    bad = [d for d in dofs if d not in DOF_NAMES]
+    if not dofs or bad:
+        raise ValueError(f"dofs={dofs!r} is invalid: valid names are {', '.join(DOF_NAMES)}")
+    return dofs
+
+
+def _check_periods(n_periods: int) -> int:
+    if not isinstance(n_periods, (int, np.integer)) or isinstance(n_periods, bool) or n_periods < 1:
+        raise ValueError(f"n_periods={n_periods!r} is invalid: must be an integer >= 1")
+    return int(n_periods)
+
+
+def _dof_label(dof: str) -> str:
+    unit = "rad/s$^2$" if dof.startswith("theta") else "m/s$^2$"
+    return _DOF_LABEL.get(dof, f"acceleration of ${dof}$ ({unit})")
+
+
+def _case(result: Result) -> str:
+    """Colour key and title of a result: "without" for mu0 = 0, else "with"."""
+    return "without" if result.params.mu0 == 0.0 else "with"
+
+
+def _case_title(result: Result) -> str:
+    mu0 = result.params.mu0
+    # Plain Unicode, not mathtext: these strings change with the widget's slider and mathtext parsing is
+    # slow.
+    return "without friction (μ₀ = 0)" if mu0 == 0.0 else f"with friction (μ₀ = {mu0:g})"
+
+
+def _steady_series(result: Result, dof: str, n_periods: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Times (s, from the start of a mesh cycle) and accelerations of ``n_periods`` steady periods."""
+    i = DOF_NAMES.index(dof)
+    T = gear_geometry(result.params).mesh_period
+    if isinstance(result, SteadyState):
+        t = (result.t[None, :] + T * np.arange(n_periods)[:, None]).ravel()
+        a = np.tile(result.acceleration[i], n_periods)
+        return np.append(t, n_periods * T), np.append(a, result.acceleration[i, 0])
+    sl = result.steady_window(n_periods)
+    t = result.t[sl.start:sl.stop + 1]
+    return t - T * math.floor(t[0] / T + 1e-9), result.acceleration[i, sl.start:sl.stop + 1]
+
+
+def _spectrum_lines(result: Result, dof: str, n_periods: int, orders: int) -> tuple[NDArray, NDArray]:
+    """(frequency Hz, amplitude) of a result's lines: FFT bins of a run, or exact harmonics."""
+    i = DOF_NAMES.index(dof)
+    if isinstance(result, SteadyState):
+        gmf = gear_geometry(result.params).gmf_hz
+        k = np.arange(1, min(orders, result.harmonics.shape[1]) + 1)
+        return k * gmf, result.harmonic_amplitudes(dof, int(k[-1]))
+    sl = result.steady_window(n_periods)
+    spec = amplitude_spectrum(result.acceleration[i, sl], result.t[1] - result.t[0])
+    return spec.frequency_hz, spec.amplitude
+
+
+def _harmonics(result: Result, dof: str, orders: int, n_periods: int) -> NDArray[np.float64]:
+    """Amplitudes at 1..orders x GMF: exact (SteadyState) or from the FFT of the steady window."""
+    if isinstance(result, SteadyState):
+        return result.harmonic_amplitudes(dof, orders)
+    sl = result.steady_window(n_periods)
+    i = DOF_NAMES.index(dof)
+    gmf = gear_geometry(result.params).gmf_hz
+    return harmonic_amplitudes(result.acceleration[i, sl], result.t[1] - result.t[0], gmf, orders)
+
+
+def _paper_value(case: str, dof: str) -> dict | None:
+    return PAPER[f"{case}_friction"].get(dof)
+
+
+# --- time domain ---------------------------------------------------------------------------------
+def time_response_figure(
+    without: Result,
+    with_: Result,
+    n_periods: int = 5,
+    *,
+    dofs: Sequence[str] = ("y_p", "x_p"),
+    overlay: bool = False,
+    paper: bool = True,
+    fig: Figure | None = None,
+) -> Figure:
+    """Paper Figs. 7 and 8: steady-state pinion accelerations without and with friction.
+
+    A grid of (dof) rows x (without, with) columns over ``n_periods`` mesh periods, rows sharing
+    their vertical scale; with ``overlay=True`` one column, both cases in each panel (lighter to
+    draw, used by the widget). With ``paper=True`` the paper's reported amplitudes are drawn as grey
+    lines at +/- the value (for Y with friction the paper gives only a lower bound, "more than twice";
+    dotted).
+    """
+    cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+    n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
+    ncols = 1 if overlay else 2
+    if fig is None:
+        fig, axes = new_figure(len(dofs), ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * len(dofs) + 0.4),
+                               sharex=True, sharey="row", squeeze=False)
+    else:
+        axes = np.array(fig.subplots(len(dofs), ncols, sharex=True, sharey="row", squeeze=False))
+    for col, res in enumerate(cases):
+        case = _case(res)
+        for row, dof in enumerate(dofs):
+            ax = axes[row, 0 if overlay else col]
+            t, a = _steady_series(res, dof, n_periods)
+            name = _case_title(res) if overlay else "this model"
+            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=f"{name}: peak {np.max(np.abs(a)):.0f}")
+            ref = _paper_value(case, dof) if paper else None
+            if ref is not None and ref["peak"] > 0.0:
+                bound = case == "with" and dof == "y_p"
+                label = f"paper{', ' + case if overlay else ''}: {'more than ' if bound else ''}{ref['peak']:.0f}"
+                for sign in (1.0, -1.0):
+                    ax.axhline(sign * ref["peak"], color=COLORS["paper"], ls=":" if bound else "--", lw=1.0,
+                               label=label if sign > 0 else None)
+            if col == 1 or not overlay:
+                ax.axhline(0.0, color="0.8", lw=0.6, zorder=0)
+                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+            if row == 0 and not overlay:
+                ax.set_title(_case_title(res))
+            if row == len(dofs) - 1:
+                ax.set_xlabel(LABELS["t_ms"])
+            if col == 0:
+                ax.set_ylabel(_dof_label(dof))
+    if overlay:
+        axes[0, 0].set_title("Steady state without and with friction")
+    return fig
+
+
+def transient_figure(
+    run: TimeResponse,
+    steady: SteadyState | None = None,
+    *,
+    dofs: Sequence[str] = ("y_p", "x_p"),
+    fig: Figure | None = None,
+) -> Figure:
+    """The whole time integration from the static equilibrium: the transient dies out.
+
+    With ``steady`` (the periodic solution of the same parameters) its peak is drawn at +/- the
+    value, the band the response settles into.
+    """
+    if not isinstance(run, TimeResponse):
+        raise ValueError(f"run must be a TimeResponse, got {type(run).__name__}")
+    if steady is not None and not isinstance(steady, SteadyState):
+        raise ValueError(f"steady must be a SteadyState or None, got {type(steady).__name__}")
+    dofs = _check_dofs(dofs)
+    if fig is None:
+        fig, axes = new_figure(len(dofs), 1, figsize=(9.0, 2.3 * len(dofs) + 0.4), sharex=True, squeeze=False)
+    else:
+        axes = np.array(fig.subplots(len(dofs), 1, sharex=True, squeeze=False))
+    for row, dof in enumerate(dofs):
+        ax = axes[row, 0]
+        ax.plot(run.t * MS, run.acceleration[DOF_NAMES.index(dof)], color=COLORS[_case(run)], lw=0.8,
+                label=f"time integration ({run.method})")
+        if steady is not None:
+            pk = steady.peak_of(dof)
+            for sign in (1.0, -1.0):
+                ax.axhline(sign * pk, color="k", ls="--", lw=0.9,
+                           label="steady-state peak (periodic solver)" if sign > 0 else None)
+        ax.set_ylabel(_dof_label(dof))
+        ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+    axes[0, 0].set_title(f"From the static equilibrium, {_case_title(run)}")
+    axes[-1, 0].set_xlabel(LABELS["t_ms"])
+    axes[-1, 0].set_xlim(0.0, run.t[-1] * MS)
+    return fig
+
+
+def periodic_check_figure(
+    run: TimeResponse,
+    steady: SteadyState,
+    n_periods: int = 2,
+    *,
+    dofs: Sequence[str] = ("y_p", "x_p"),
+    fig: Figure | None = None,
+) -> Figure:
+    """Last ``n_periods`` of a time integration (line) with the periodic solution on top (markers).
+
+    Both are drawn in the run's absolute time; the periodic solution is repeated period after period.
+    """
+    if not isinstance(run, TimeResponse) or not isinstance(steady, SteadyState):
+        raise ValueError("periodic_check_figure needs a TimeResponse and a SteadyState")
+    n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
+    T = gear_geometry(run.params).mesh_period
+    sl = run.steady_window(n_periods)
+    t_run = run.t[sl.start:sl.stop + 1]
+    k0 = math.floor(t_run[0] / T + 1e-9)
+    k1 = math.ceil(t_run[-1] / T - 1e-9)
+    if fig is None:
+        fig, axes = new_figure(len(dofs), 1, figsize=(9.0, 2.3 * len(dofs) + 0.4), sharex=True, squeeze=False)
+    else:
+        axes = np.array(fig.subplots(len(dofs), 1, sharex=True, squeeze=False))
+    for row, dof in enumerate(dofs):
+        ax = axes[row, 0]
+        i = DOF_NAMES.index(dof)
+        ax.plot(t_run * MS, run.acceleration[i, sl.start:sl.stop + 1], color=COLORS[_case(run)], lw=1.4,
+                label=f"time integration ({run.method}), last {n_periods} periods")
+        t_ss = (steady.t[None, :] + T * np.arange(k0, k1 + 1)[:, None]).ravel()
+        a_ss = np.tile(steady.acceleration[i], k1 - k0 + 1)
+        keep = (t_ss >= t_run[0] - 1e-12) & (t_ss <= t_run[-1] + 1e-12)
+        ax.plot(t_ss[keep] * MS, a_ss[keep], "o", ms=3.2, mfc="none", mec="k", mew=0.8,
+                label="periodic solver (Floquet)")
+        ax.set_ylabel(_dof_label(dof))
+        ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+    axes[0, 0].set_title(f"Steady state, {_case_title(run)}")
+    axes[-1, 0].set_xlabel(LABELS["t_ms"])
+    return fig
+
+
+# --- frequency domain ----------------------------------------------------------------------------
+def spectrum_figure(
+    without: Result,
+    with_: Result,
+    *,
+    exact: tuple[SteadyState, SteadyState] | None = None,
+    n_periods: int = 20,
+    orders: int = 10,
+    f_max_hz: float | None = None,
+    dofs: Sequence[str] = ("y_p", "x_p"),
+    overlay: bool = False,
+    fig: Figure | None = None,
+) -> Figure:
+    """Paper Figs. 9 and 10: single-sided amplitude spectra of the steady-state pinion accelerations.
+
+    A :class:`TimeResponse` is transformed over its last ``n_periods`` mesh periods (no window
+    function); a :class:`SteadyState` gives its exact harmonic lines at k GMF, k = 1..``orders``.
+    ``exact`` (periodic solutions without and with friction) adds the exact amplitudes as markers on
+    top of FFT spectra. The frequency axis ends at ``f_max_hz`` (default ``orders + 0.5`` GMF).
+    With ``overlay=True`` both cases share one panel per dof, their lines drawn side by side (moved
+    by -/+ 0.06 GMF so that both show; lighter to draw, used by the widget).
+    """
+    cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+    n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
+    if not isinstance(orders, (int, np.integer)) or orders < 1:
+        raise ValueError(f"orders={orders!r} is invalid: must be an integer >= 1")
+    if exact is not None and (len(exact) != 2 or not all(isinstance(s, SteadyState) for s in exact)):
+        raise ValueError("exact must be a pair (SteadyState without friction, SteadyState with friction)")
+    gmf = gear_geometry(cases[0].params).gmf_hz
+    f_max = (orders + 0.5) * gmf if f_max_hz is None else float(f_max_hz)
+    if not (math.isfinite(f_max) and f_max > 0):
+        raise ValueError(f"f_max_hz={f_max_hz!r} is out of range: valid range is (0, inf) Hz")
+    ncols = 1 if overlay else 2
+    if fig is None:
+        fig, axes = new_figure(len(dofs), ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * len(dofs) + 0.4),
+                               sharex=True, sharey="row", squeeze=False)
+    else:
+        axes = np.array(fig.subplots(len(dofs), ncols, sharex=True, sharey="row", squeeze=False))
+    for col, res in enumerate(cases):
+        case = _case(res)
+        shift = (col - 0.5) * 0.12 * gmf if overlay else 0.0
+        for row, dof in enumerate(dofs):
+            ax = axes[row, 0 if overlay else col]
+            f, amp = _spectrum_lines(res, dof, n_periods, orders)
+            keep = f <= f_max
+            label = (f"FFT of the time integration, {n_periods} periods" if isinstance(res, TimeResponse)
+                     else "periodic solver, exact lines")
+            if overlay:
+                label = f"{_case_title(res)}: {label}"
+            ax.vlines(f[keep] + shift, 0.0, amp[keep], color=COLORS[case], lw=1.6, label=label)
+            if exact is not None:
+                fe, ae = _spectrum_lines(exact[col], dof, n_periods, orders)
+                ke = fe <= f_max
+                ax.plot(fe[ke] + shift, ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9,
+                        label="periodic solver (exact)" if col == 0 or not overlay else None)
+            if col == 1 or not overlay:
+                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+            if row == 0 and not overlay:
+                ax.set_title(_case_title(res))
+            if row == len(dofs) - 1:
+                ax.set_xlabel(LABELS["f_hz"])
+            if col == 0:
+                ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s$^2$)")
+    for ax in axes[:, 0]:
+        ax.set_ylim(bottom=0.0)  # after all lines are drawn: the shared top keeps the row's largest line
+    if overlay:
+        axes[0, 0].set_title("Steady-state spectra without and with friction")
+    axes[0, 0].set_xlim(0.0, f_max)
+    return fig
+
+
+def harmonic_bars_figure(
+    without: Result,
+    with_: Result,
+    *,
+    orders: int = 3,
+    paper: bool = True,
+    n_periods: int = 20,
+    dofs: Sequence[str] = ("y_p", "x_p"),
+    fig: Figure | None = None,
+) -> Figure:
+    """Paper Fig. 11: amplitudes at 1, 2, 3 x GMF of the pinion's Y and X acceleration.
+
+    Bars for this model without and with friction (exact harmonics from a :class:`SteadyState`, or
+    the FFT of a :class:`TimeResponse`'s steady window) and, with ``paper=True``, the paper's values
+    (hatched, for the orders it reports).
+    """
+    cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+    dofs = _check_dofs(dofs)
+    if not isinstance(orders, (int, np.integer)) or orders < 1:
+        raise ValueError(f"orders={orders!r} is invalid: must be an integer >= 1")
+    gmf = gear_geometry(cases[0].params).gmf_hz
+    if fig is None:
+        fig, axes = new_figure(1, len(dofs), figsize=(4.6 * len(dofs), 3.6), squeeze=False)
+    else:
+        axes = np.array(fig.subplots(1, len(dofs), squeeze=False))
+    k = np.arange(1, orders + 1)
+    n_bars = 4 if paper else 2
+    width = 0.8 / n_bars
+    for j, dof in enumerate(dofs):
+        ax = axes[0, j]
+        bars = []
+        for res in cases:
+            case = _case(res)
+            bars.append((f"this model, {case}", _harmonics(res, dof, orders, n_periods),
+                         {"color": COLORS[case]}))
+        if paper:
+            for case in ("without", "with"):
+                ref = _paper_value(case, dof)
+                vals = np.full(orders, np.nan)
+                if ref is not None:
+                    n = min(orders, len(ref["harmonics"]))
+                    vals[:n] = ref["harmonics"][:n]
+                bars.append((f"paper, {case}", vals, {"facecolor": "white", "edgecolor": COLORS[case],
+                                                      "hatch": "///", "linewidth": 1.0}))
+        for b, (label, vals, style) in enumerate(bars):
+            x = k - 0.4 + width * (b + 0.5)
+            rects = ax.bar(x, np.nan_to_num(vals), width, label=label, **style)
+            ax.bar_label(rects, labels=["" if np.isnan(v) else f"{v:.0f}" for v in vals], fontsize=6.5,
+                         padding=1, rotation=90)
+        ax.set_xticks(k, [f"{kk}$\\times$GMF\n{kk * gmf:.0f} Hz" for kk in k])
+        ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s$^2$)")
+        ax.set_title(f"pinion {_DOF_SHORT.get(dof, dof)} direction")
+        ax.margins(y=0.18)
+        ax.set_ylim(bottom=0.0)
+    axes[0, 0].legend(loc="upper left", fontsize="small", framealpha=0.85)
+    return fig
+
+
+# --- a figure that says why there is no figure ---------------------------------------------------
+def message_figure(message: str, *, ax: Axes | None = None) -> Figure:
+    """A small text-only figure (used by the widgets when no steady state exists)."""
+    fig, ax = new_axes(ax, figsize=(7.0, 1.2))
+    ax.set_axis_off()
+    ax.text(0.5, 0.5, message, ha="center", va="center", wrap=True, color=COLORS["with"], fontsize=10,
+            transform=ax.transAxes)
+    return fig

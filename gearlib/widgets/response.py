@@ -1,0 +1,99 @@
+"""Widgets of the chapters "Time response" and "Spectra".
+
+Both use the periodic solver (:func:`gearlib.periodic.periodic_steady_state`, tens of milliseconds
+per parameter set), never the time integration. Each redraw solves the steady state twice: once
+without friction (``mu0 = 0``) and once with the slider's ``mu0``.
+
+The torque slider sets the pinion torque ``T_p``; the load torque follows it,
+``T_g = T_p * (base.T_g / base.T_p)``, so the static torque balance of the base parameters
+(36 N m x 32.5/40.1 = 29.2 N m in Table 1) is kept.
+
+Some parameter sets have no stable periodic response (parametric resonance, e.g. little damping near
+1650 rpm): the solver raises :class:`gearlib.periodic.ParametricInstabilityError`, and the widget
+shows that message in place of the figure.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import ipywidgets as w
+from matplotlib.figure import Figure
+
+from ..figures.response import harmonic_bars_figure, message_figure, spectrum_figure, time_response_figure
+from ..parameters import GearParameters
+from ..periodic import ParametricInstabilityError, SteadyState, periodic_steady_state
+from ._base import parameter_widget
+
+__all__ = ["time_response_widget", "spectra_widget"]
+
+
+def _controls(base: GearParameters) -> dict[str, w.ValueWidget]:
+    style = {"description_width": "initial"}
+    return {
+        "mu0": w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, description="μ0", style=style,
+                             readout_format=".2f"),
+        "n_p_rpm": w.FloatSlider(value=base.n_p_rpm, min=300.0, max=3000.0, step=5.0,
+                                 description="pinion speed (rpm)", style=style, readout_format=".0f"),
+        "T_p": w.FloatSlider(value=base.T_p, min=5.0, max=100.0, step=1.0, description="T_p (N m)", style=style,
+                             readout_format=".0f"),
+        "zeta_mesh": w.FloatSlider(value=base.zeta_mesh, min=0.0, max=0.3, step=0.01, description="ζ mesh",
+                                   style=style, readout_format=".2f"),
+    }
+
+
+def _light_figure() -> Figure:
+    """A figure with fixed margins for the widgets' two stacked panels.
+
+    The book's figures use constrained layout; here the layout engine would cost about a third of
+    every redraw, so the margins are fixed instead (the panels and labels are always the same).
+    """
+    fig = Figure(figsize=(8.0, 5.2))
+    fig.subplots_adjust(left=0.11, right=0.98, bottom=0.1, top=0.93, hspace=0.12)
+    return fig
+
+
+def _steady_pair_widget(
+    draw_pair: Callable[[SteadyState, SteadyState], Figure], base: GearParameters | None
+) -> w.VBox:
+    """parameter_widget with the T_g coupling and the instability message (HTML above the figure)."""
+    base = GearParameters() if base is None else base
+    message = w.HTML()
+
+    def draw(p: GearParameters) -> Figure:
+        p = p.replace(T_g=base.T_g * p.T_p / base.T_p)
+        try:
+            pair = (periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p))
+        except ParametricInstabilityError as exc:
+            message.value = f"<b>No steady state:</b> {exc}."
+            return message_figure(f"No steady state for these parameters:\n{exc}.")
+        message.value = ""
+        return draw_pair(*pair)
+
+    box = parameter_widget(_controls(base), draw, base)
+    controls, status, out = box.children
+    return w.VBox([controls, status, message, out])
+
+
+def time_response_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:
+    """Sliders (mu0, speed, torque, mesh damping ratio) -> steady-state Y and X accelerations.
+
+    Returns a VBox whose output area holds the figure of
+    :func:`gearlib.figures.response.time_response_figure` for the base parameters.
+    """
+    return _steady_pair_widget(
+        lambda a, b: time_response_figure(a, b, n_periods=n_periods, overlay=True, fig=_light_figure()), base
+    )
+
+
+def spectra_widget(base: GearParameters | None = None, orders: int = 6, bars: bool = False) -> w.VBox:
+    """Sliders (mu0, speed, torque, mesh damping ratio) -> exact mesh-harmonic spectra, Y and X.
+
+    Draws :func:`gearlib.figures.response.spectrum_figure` of the two periodic solutions (lines at
+    k GMF, k = 1..``orders``), or with ``bars=True`` the harmonic bar chart next to the paper's.
+    """
+    if bars:
+        return _steady_pair_widget(lambda a, b: harmonic_bars_figure(a, b), base)
+    return _steady_pair_widget(
+        lambda a, b: spectrum_figure(a, b, orders=orders, overlay=True, fig=_light_figure()), base
+    )

@@ -1,0 +1,210 @@
+"""Figures and widgets of the chapters "Time response" and "Spectra" build for default and edge inputs."""
+
+import ipywidgets as w
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+import gearlib.widgets._base as widget_base
+import gearlib.widgets.response as widget_response
+from gearlib import GearParameters, gear_geometry
+from gearlib.figures.response import (
+    harmonic_bars_figure,
+    message_figure,
+    periodic_check_figure,
+    spectrum_figure,
+    time_response_figure,
+    transient_figure,
+)
+from gearlib.periodic import periodic_steady_state
+from gearlib.simulation import simulate
+from gearlib.widgets.response import spectra_widget, time_response_widget
+
+SLOW = GearParameters(n_p_rpm=300.0)
+
+
+@pytest.fixture(scope="module")
+def steady():
+    p = GearParameters()
+    return periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
+
+
+@pytest.fixture(scope="module")
+def slow_steady():
+    return periodic_steady_state(SLOW.replace(mu0=0.0)), periodic_steady_state(SLOW)
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Short, loose runs (12 mesh periods): enough to exercise the figure code, not for accuracy."""
+    p = GearParameters()
+    t_end = 12.2 * gear_geometry(p).mesh_period
+    kw = {"t_end": t_end, "method": "LSODA", "rtol": 1e-5, "samples_per_period": 16}
+    return simulate(p.replace(mu0=0.0), **kw), simulate(p, **kw)
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def _ylabels(fig):
+    return [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel()]
+
+
+@pytest.mark.parametrize("overlay", [False, True])
+def test_time_response_figure_from_steady_states(steady, overlay):
+    fig = time_response_figure(*steady, n_periods=3, overlay=overlay)
+    assert isinstance(fig, Figure)
+    assert len(fig.axes) == (2 if overlay else 4)
+    assert all("m/s$^2$" in lab for lab in _ylabels(fig))
+    assert fig.axes[-1].get_xlabel() == "time $t$ (ms)"
+    # Three mesh periods of the 128-sample orbit plus the closing sample.
+    assert fig.axes[0].lines[0].get_xydata().shape == (3 * 128 + 1, 2)
+
+
+def test_time_response_figure_from_runs_and_edges(runs, slow_steady, steady):
+    assert len(time_response_figure(*runs, n_periods=2).axes) == 4
+    fig = time_response_figure(*slow_steady, n_periods=1, paper=False, dofs=("y_p",))
+    assert len(fig.axes) == 2
+    # mu0 = 0 on both sides: the X rows hold zeros only.
+    fig = time_response_figure(steady[0], steady[0])
+    assert np.all(fig.axes[2].lines[0].get_ydata() == 0.0) and np.all(fig.axes[3].lines[0].get_ydata() == 0.0)
+
+
+def test_time_response_figure_rejects_bad_input(steady):
+    with pytest.raises(ValueError, match="n_periods"):
+        time_response_figure(*steady, n_periods=0)
+    with pytest.raises(ValueError, match="dofs"):
+        time_response_figure(*steady, dofs=("z_p",))
+    with pytest.raises(ValueError, match="without"):
+        time_response_figure(None, steady[1])
+
+
+def test_transient_and_check_figures(runs, steady):
+    fig = transient_figure(runs[1], steady[1])
+    assert len(fig.axes) == 2 and all("m/s$^2$" in lab for lab in _ylabels(fig))
+    assert len(transient_figure(runs[0]).axes) == 2
+    fig = periodic_check_figure(runs[1], steady[1], n_periods=2)
+    assert len(fig.axes) == 2
+    with pytest.raises(ValueError, match="TimeResponse"):
+        transient_figure(steady[1])
+    with pytest.raises(ValueError, match="n_periods"):
+        periodic_check_figure(runs[1], steady[1], n_periods=100)
+
+
+@pytest.mark.parametrize("overlay", [False, True])
+def test_spectrum_figure(steady, runs, slow_steady, overlay):
+    fig = spectrum_figure(*steady, overlay=overlay)
+    assert len(fig.axes) == (2 if overlay else 4)
+    assert fig.axes[-1].get_xlabel() == "frequency $f$ (Hz)"
+    fig = spectrum_figure(*runs, exact=steady, n_periods=8, overlay=overlay)
+    assert len(fig.axes) == (2 if overlay else 4)
+    fig = spectrum_figure(*slow_steady, orders=3, f_max_hz=500.0, overlay=overlay)
+    assert fig.axes[0].get_xlim() == (0.0, 500.0)
+
+
+def test_spectrum_figure_lines_are_the_harmonics(steady):
+    fig = spectrum_figure(*steady, orders=3)
+    segs = fig.axes[0].collections[0].get_segments()
+    gmf = gear_geometry(steady[0].params).gmf_hz
+    np.testing.assert_allclose([s[0, 0] for s in segs], gmf * np.arange(1, 4))
+    np.testing.assert_allclose([s[1, 1] for s in segs], steady[0].harmonic_amplitudes("y_p", 3))
+
+
+def test_spectrum_figure_rejects_bad_input(steady):
+    with pytest.raises(ValueError, match="orders"):
+        spectrum_figure(*steady, orders=0)
+    with pytest.raises(ValueError, match="f_max_hz"):
+        spectrum_figure(*steady, f_max_hz=-1.0)
+    with pytest.raises(ValueError, match="exact"):
+        spectrum_figure(*steady, exact=(steady[0],))
+
+
+def test_harmonic_bars_figure(steady, runs, slow_steady):
+    fig = harmonic_bars_figure(*steady)
+    assert len(fig.axes) == 2
+    assert len(fig.axes[0].patches) == 4 * 3  # (ours, paper) x (without, with) x 3 orders
+    heights = [r.get_height() for r in fig.axes[0].containers[0]]
+    np.testing.assert_allclose(heights, steady[0].harmonic_amplitudes("y_p", 3))
+    assert len(harmonic_bars_figure(*runs, n_periods=8, paper=False).axes[0].patches) == 2 * 3
+    assert len(harmonic_bars_figure(*slow_steady, orders=5).axes) == 2
+    with pytest.raises(ValueError, match="orders"):
+        harmonic_bars_figure(*steady, orders=0)
+
+
+def test_message_figure():
+    fig = message_figure("no steady state")
+    assert fig.axes[0].texts[0].get_text() == "no steady state"
+
+
+# --- widgets ----------------------------------------------------------------------------------------
+@pytest.fixture
+def shown(monkeypatch):
+    """Record what the widgets display (outside a kernel an Output widget captures nothing)."""
+    objs = []
+    monkeypatch.setattr(widget_base, "display", objs.append)
+    return objs
+
+
+@pytest.fixture
+def solved(monkeypatch):
+    """Record the parameter sets the widgets solve for."""
+    params = []
+    real = widget_response.periodic_steady_state
+
+    def spy(p, **kw):
+        params.append(p)
+        return real(p, **kw)
+
+    monkeypatch.setattr(widget_response, "periodic_steady_state", spy)
+    return params
+
+
+def _slider(box, description_start):
+    controls = box.children[0].children
+    return next(c for c in controls if c.description.startswith(description_start))
+
+
+@pytest.mark.parametrize("builder", [time_response_widget, spectra_widget])
+def test_widget_draws_and_redraws(builder, shown, solved):
+    box = builder()
+    assert isinstance(box, w.VBox)
+    assert isinstance(box.children[-1], w.Output)
+    assert len(shown) == 1 and isinstance(shown[0], Figure)
+    assert [p.mu0 for p in solved] == [0.0, 0.1]  # without, with
+    _slider(box, "μ0").value = 0.2
+    assert len(shown) == 2 and isinstance(shown[1], Figure) and shown[1] is not shown[0]
+    assert solved[-1].mu0 == 0.2 and solved[-2].mu0 == 0.0
+
+
+def test_torque_slider_keeps_the_static_balance(shown, solved):
+    box = time_response_widget()
+    _slider(box, "T_p").value = 72.0
+    p = solved[-1]
+    assert p.T_p == 72.0 and p.T_g == pytest.approx(2 * GearParameters().T_g)
+
+
+def test_spectra_widget_bars(shown):
+    box = spectra_widget(bars=True)
+    assert isinstance(shown[-1], Figure) and len(shown[-1].axes) == 2
+    assert isinstance(box, w.VBox)
+
+
+@pytest.mark.parametrize("builder", [time_response_widget, spectra_widget])
+def test_widget_reports_parametric_instability(builder, shown):
+    # Stiff bearings and little damping near 1650 rpm: a Floquet multiplier outside the unit circle
+    # (parametric resonance). The bearing stiffness is pinned so that the test does not depend on the
+    # defaults; with zeta_bearing = 0 exactly, the undamped, unexcited x motion already sits on the
+    # unit circle, hence the small bearing damping.
+    box = builder(base=GearParameters(k_bx=1e8, k_by=1e8, zeta_bearing=0.001))
+    message = box.children[2]
+    assert message.value == ""
+    _slider(box, "pinion speed").value = 1650.0
+    _slider(box, "ζ mesh").value = 0.0  # no exception escapes the observer
+    assert "No steady state" in message.value and "Floquet multiplier" in message.value
+    assert shown[-1].axes[0].texts[0].get_text().startswith("No steady state")
+    _slider(box, "ζ mesh").value = 0.1  # back to a stable set: figure and no message
+    assert message.value == "" and len(shown[-1].axes) == 2
