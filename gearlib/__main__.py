@@ -42,6 +42,14 @@ def _table(data: dict[str, Any]) -> str:
             h = " ".join(f"{x:7.1f}" for x in r["harmonics"])
             hp = " ".join(f"{x:g}" for x in q["harmonics"])
             lines.append(f"  {case:17s} {dof}: {r['peak']:8.1f} | {h}   ({q['peak']:g} | {hp})")
+    lines.append("Scorecard: quantity | paper | ours | ratio | verdict")
+    for row in data["scorecard"]:
+        ratio = "-" if row["ratio"] is None else f"{row['ratio']:.3g}"
+        lines.append(f"  {row['quantity'][:48]:48s} {row['paper']:9.4g} {row['ours']:9.4g} {ratio:>6s}  "
+                     f"{row['verdict']}")
+    lines.append("Figures: paper figure -> chapter (shape)")
+    for f in data["figures"]:
+        lines.append(f"  Fig. {f['figure']:3s} {f['shows'][:46]:46s} -> {f['chapter']} ({f['shape']})")
     return "\n".join(lines)
 
 

@@ -23,7 +23,9 @@ P_f = -mu N (rho_p omega_p + rho_g omega_g), positive for half of each cycle. Th
 
 Equal load sharing: N_i = N / n for the n pairs in contact, so F_f = N sum(mu_i) / n,
 T_fp = N sum(mu_i rho_p,i) / n and T_fg = N sum(mu_i rho_g,i) / n. The three load-normalised sums
-(:class:`FrictionFactors`) are what the equations of motion need.
+(:class:`FrictionFactors`) are what the equations of motion need. The variants of
+:class:`~gearlib.parameters.GearParameters` (load sharing, regularised sign, actual sliding
+velocity) change these factors here and nowhere else.
 """
 
 from __future__ import annotations
@@ -60,21 +62,41 @@ def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64],
     return rho_p, gear_geometry(p).n1n2 - rho_p
 
 
-def sliding_velocity(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Sliding velocity V_s,i = rho_p,i omega_p - rho_g,i omega_g of each pair on the nominal motion, m/s.
+def sliding_velocity(
+    t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None
+) -> NDArray[np.float64]:
+    """Sliding velocity V_s,i = rho_p,i omega_p - rho_g,i omega_g of each pair, m/s.
 
-    Shape (2, *t.shape); NaN for a pair that is not in contact (it has no sliding velocity).
+    Parameters
+    ----------
+    t : array_like
+        Time, s.
+    p : GearParameters
+    angular_velocities : (omega_p, omega_g), optional
+        Actual angular velocities, rad/s; default the nominal ones (the paper's Eq. 6).
+
+    Returns an array of shape (2, *t.shape); NaN for a pair that is not in contact (it has no sliding
+    velocity).
     """
     g = gear_geometry(p)
+    w_p, w_g = (g.omega_p, g.omega_g) if angular_velocities is None else angular_velocities
     rho_p, rho_g = friction_arms(t, p)
     _, in_contact = contact_positions(t, p)
-    return np.where(in_contact, rho_p * g.omega_p - rho_g * g.omega_g, np.nan)
+    return np.where(in_contact, rho_p * np.asarray(w_p) - rho_g * np.asarray(w_g), np.nan)
 
 
-def friction_coefficients(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Signed friction coefficients mu_i = mu0 sgn(V_s,i); zero for a pair out of contact."""
-    vs = sliding_velocity(t, p)
-    return np.where(np.isnan(vs), 0.0, p.mu0 * np.sign(np.nan_to_num(vs)))
+def friction_coefficients(
+    t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None
+) -> NDArray[np.float64]:
+    """Signed friction coefficients mu_i = mu0 sgn(V_s,i); zero for a pair out of contact.
+
+    With ``p.friction_sign_width = w > 0`` the sign is regularised: mu_i = mu0 tanh(V_s,i / w).
+    """
+    vs = np.nan_to_num(sliding_velocity(t, p, angular_velocities), nan=0.0)
+    w = p.friction_sign_width
+    sign = np.sign(vs) if w == 0.0 else np.tanh(vs / w)
+    _, in_contact = contact_positions(t, p)
+    return np.where(in_contact, p.mu0 * sign, 0.0)
 
 
 @dataclass(frozen=True)
@@ -93,16 +115,29 @@ class FrictionFactors:
     arm_g: NDArray[np.float64]
 
 
-def friction_factors(t: ArrayLike, p: GearParameters) -> FrictionFactors:
-    """Load-normalised friction force and torque arms at time ``t`` (s)."""
+def friction_factors(
+    t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None
+) -> FrictionFactors:
+    """Load-normalised friction force and torque arms at time ``t`` (s).
+
+    The share of the mesh force each pair's friction sees follows ``p.friction_load_sharing``:
+    1/n (equal load sharing, the paper's model), 1 (no load sharing), or 1 for pair 0 only.
+    """
     rho_p, rho_g = friction_arms(t, p)
     _, in_contact = contact_positions(t, p)
-    mu_i = friction_coefficients(t, p)
-    n = in_contact.sum(axis=0)
+    mu_i = friction_coefficients(t, p, angular_velocities)
+    if p.friction_load_sharing == "equal":
+        share = np.broadcast_to(1.0 / in_contact.sum(axis=0), in_contact.shape)
+    elif p.friction_load_sharing == "full-load":
+        share = np.ones(in_contact.shape)
+    else:  # "single-pair"
+        share = np.zeros(in_contact.shape)
+        share[0] = 1.0
+    weighted = mu_i * share
     return FrictionFactors(
-        mu=mu_i.sum(axis=0) / n,
-        arm_p=(mu_i * rho_p).sum(axis=0) / n,
-        arm_g=(mu_i * rho_g).sum(axis=0) / n,
+        mu=weighted.sum(axis=0),
+        arm_p=(weighted * rho_p).sum(axis=0),
+        arm_g=(weighted * rho_g).sum(axis=0),
     )
 
 

@@ -27,6 +27,18 @@ Not given by the paper (assumptions, each shown in the book with its effect):
 * ``friction_torque_sign`` -- ``"dissipative"``: the gear's friction torque sign that makes friction
   power on the nominal motion non-positive (derived in :mod:`gearlib.friction`).  ``"as-printed"`` is
   the sign of Eq. (14), which lets friction feed power in during part of each mesh cycle.
+
+Friction-model variants, for testing how the paper's computation may have differed (defaults are the
+paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sliding velocity):
+
+* ``friction_load_sharing`` -- ``"equal"`` (N_i = N / n), ``"full-load"`` (each pair in contact
+  carries the whole N in its friction: no load sharing), ``"single-pair"`` (only the pair that entered
+  last, i = 0, carries friction, with the whole N: the second pair left out).
+* ``friction_sign_width`` -- 0 for mu = mu0 sgn(V_s); a positive width w (m/s) regularises it to
+  mu = mu0 tanh(V_s / w).
+* ``sliding_velocity_source`` -- ``"nominal"`` (V_s from the nominal speeds: the model stays linear
+  time-periodic) or ``"actual"`` (V_s from the vibrating angular velocities: truly nonlinear; only
+  :func:`gearlib.simulation.simulate` handles it).
 """
 
 from __future__ import annotations
@@ -84,6 +96,12 @@ class GearParameters:
         Coulomb friction coefficient, dimensionless; mu = mu0 sgn(V_s).
     friction_torque_sign : {"dissipative", "as-printed"}
         Sign of the gear's friction torque (see module docstring).
+    friction_load_sharing : {"equal", "full-load", "single-pair"}
+        How the mesh force is shared among the pairs' friction forces (see module docstring).
+    friction_sign_width : float
+        Width of the tanh regularisation of sgn(V_s), m/s; 0 means the exact sign.
+    sliding_velocity_source : {"nominal", "actual"}
+        Angular velocities the sliding velocity is computed from.
     """
 
     z_p: int = 58
@@ -106,6 +124,9 @@ class GearParameters:
     zeta_bearing: float = 0.05
     mu0: float = 0.1
     friction_torque_sign: FrictionTorqueSign = field(default="dissipative")
+    friction_load_sharing: Literal["equal", "full-load", "single-pair"] = "equal"
+    friction_sign_width: float = 0.0
+    sliding_velocity_source: Literal["nominal", "actual"] = "nominal"
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -144,6 +165,15 @@ class GearParameters:
             )
 
     # --- convenience -------------------------------------------------------------------------
+    @property
+    def friction_is_piecewise_affine(self) -> bool:
+        """True when the friction factors are affine in time between switching instants.
+
+        That holds for the exact sign on the nominal sliding velocity; the linear time-periodic
+        solvers (:mod:`gearlib.periodic`) and the fast paths of :mod:`gearlib.simulation` need it.
+        """
+        return self.friction_sign_width == 0.0 and self.sliding_velocity_source == "nominal"
+
     def replace(self, **changes: Any) -> "GearParameters":
         """Return a copy with some fields changed (validated like the original)."""
         return replace(self, **changes)
@@ -194,6 +224,9 @@ _SPECS: dict[str, dict[str, Any]] = {
     "zeta_bearing": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
     "mu0": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
     "friction_torque_sign": {"choices": ("dissipative", "as-printed")},
+    "friction_load_sharing": {"choices": ("equal", "full-load", "single-pair")},
+    "friction_sign_width": {"type": float, **_positive(0.0, 100.0, closed_lo=True)},
+    "sliding_velocity_source": {"choices": ("nominal", "actual")},
 }
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))

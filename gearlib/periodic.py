@@ -164,11 +164,21 @@ def _monodromy(
     return Phi, c, multipliers[np.argsort(-np.abs(multipliers))]
 
 
+def _require_piecewise_affine(p: GearParameters) -> None:
+    if not p.friction_is_piecewise_affine:
+        raise ValueError(
+            f"friction_sign_width={p.friction_sign_width!r}, sliding_velocity_source="
+            f"{p.sliding_velocity_source!r}: the periodic solver needs the exact sign (width 0) on the "
+            "nominal sliding velocity; use gearlib.simulation.simulate for these friction variants"
+        )
+
+
 def floquet_multipliers(p: GearParameters, hop_fraction: float = 1.0 / 32.0) -> NDArray[np.complex128]:
     """Floquet multipliers of a parameter set alone (cheaper than a full steady state), sorted by modulus.
 
     A parameter set is asymptotically stable when all moduli are below 1.
     """
+    _require_piecewise_affine(p)
     if not 0.0 < hop_fraction <= 0.5:
         raise ValueError(f"hop_fraction={hop_fraction!r} is out of range: valid range is (0, 0.5]")
     sys_ = gear_system(p)
@@ -217,6 +227,7 @@ def periodic_steady_state(
     if p.k_fb <= 0.0:
         raise ValueError("k_fb=0: without the motor's speed feedback the rotation is free and no "
                          "periodic steady state exists; valid range for steady states is (0, inf)")
+    _require_piecewise_affine(p)
     for name, val, lo in (("samples_per_period", samples_per_period, 4), ("n_harmonics", n_harmonics, 1),
                           ("gauss_points", gauss_points, 1)):
         if not isinstance(val, int) or val < lo:

@@ -6,15 +6,17 @@ Sections 3.1-3.2 and Table 1). :func:`scorecard` computes our values from the mo
 
 from __future__ import annotations
 
-from dataclasses import asdict
+import math
+from dataclasses import asdict, dataclass
 from typing import Any
 
 from .geometry import gear_geometry
+from .identification import eigenvalue_list_hz, highest_mode_bound_hz
 from .modal import modal_analysis
 from .parameters import GearParameters
 from .periodic import periodic_steady_state
 
-__all__ = ["PAPER", "scorecard"]
+__all__ = ["PAPER", "FIGURES", "ScoreRow", "score_rows", "verdict", "scorecard"]
 
 #: Values reported by the paper. Amplitudes carry no unit in the paper (their size suggests m/s^2).
 PAPER: dict[str, Any] = {
@@ -32,6 +34,125 @@ PAPER: dict[str, Any] = {
         "x_p": {"peak": 490.0, "harmonics": [357.0, 171.0, 51.0]},
     },
 }
+
+
+#: Every figure of the paper: which chapter regenerates it, and whether its shape matches.
+FIGURES: list[dict[str, str]] = [
+    {"figure": "2", "shows": "mesh stiffness over mesh periods", "chapter": "mesh_stiffness",
+     "shape": "matches", "reason": "rectangular wave, 2 k_pair for (eps - 1) of each period (tested)"},
+    {"figure": "3a", "shows": "friction force over a mesh period", "chapter": "friction",
+     "shape": "matches", "reason": "zero at the pitch point with a sign change (tested); zero in double "
+     "contact under equal load sharing"},
+    {"figure": "3b", "shows": "friction torque over a mesh period", "chapter": "friction",
+     "shape": "matches", "reason": "sign change at the pitch point (tested)"},
+    {"figure": "5", "shows": "velocity response to mesh excitation (linear)", "chapter": "linear_modes",
+     "shape": "qualitative", "reason": "peaks at our modes; 921.5 Hz reproduced, the 5th mode is not "
+     "(bound)"},
+    {"figure": "6", "shows": "acceleration response to mesh excitation (linear)", "chapter": "linear_modes",
+     "shape": "qualitative", "reason": "as Fig. 5"},
+    {"figure": "7", "shows": "time response without friction, pinion Y and X", "chapter": "time_response",
+     "shape": "qualitative", "reason": "periodic at GMF, X exactly zero (tested); amplitude depends on the "
+     "unreported damping"},
+    {"figure": "8", "shows": "time response with friction, pinion Y and X", "chapter": "time_response",
+     "shape": "not reproduced", "reason": "friction barely changes Y in our model; X is nonzero but small"},
+    {"figure": "9", "shows": "spectra without friction", "chapter": "spectra",
+     "shape": "qualitative", "reason": "lines at k GMF only (mesh-periodic steady state); X zero"},
+    {"figure": "10", "shows": "spectra with friction", "chapter": "spectra",
+     "shape": "not reproduced", "reason": "harmonics in Y do not grow with friction"},
+    {"figure": "11", "shows": "harmonic amplitudes with and without friction", "chapter": "spectra",
+     "shape": "not reproduced", "reason": "see the harmonic rows of the scorecard"},
+]
+
+
+@dataclass(frozen=True)
+class ScoreRow:
+    """One reported number: the paper's value, ours, their ratio and a verdict with its reason."""
+
+    quantity: str
+    paper: float
+    ours: float
+    ratio: float | None
+    verdict: str
+    reason: str
+
+
+def verdict(
+    paper: float, ours: float, *, paper_base: float | None = None, ours_base: float | None = None,
+    allow_qualitative: bool = True,
+) -> str:
+    """``reproduced`` within 10 %, ``qualitative`` (same direction and within a factor of 3) or
+    ``not reproduced``.
+
+    For a with-friction number, ``paper_base``/``ours_base`` are the frictionless values: the
+    direction of the friction effect must then agree too. Frequencies have no "direction":
+    ``allow_qualitative=False`` makes them either reproduced or not.
+    """
+    if paper == 0.0:
+        return "reproduced" if abs(ours) <= 1e-9 else "not reproduced"
+    ratio = ours / paper
+    if paper_base is not None and ours_base is not None:
+        same_direction = math.copysign(1.0, paper - paper_base) == math.copysign(1.0, ours - ours_base) and (
+            abs(ours - ours_base) > 1e-6 * max(abs(ours), 1e-300)
+        )
+        if not same_direction:
+            return "not reproduced"
+    if abs(ratio - 1.0) <= 0.10:
+        return "reproduced"
+    if allow_qualitative and 1.0 / 3.0 <= ratio <= 3.0:
+        return "qualitative"
+    return "not reproduced"
+
+
+def score_rows(p: GearParameters | None = None) -> list[ScoreRow]:
+    """A row for every number the paper reports, computed from the model now (nothing stored)."""
+    p = GearParameters() if p is None else p
+    g = gear_geometry(p)
+    modes = modal_analysis(p).frequencies_hz()
+    eig = eigenvalue_list_hz(p)
+    resp = {"without_friction": _response(p.replace(mu0=0.0)), "with_friction": _response(p)}
+    rows: list[ScoreRow] = []
+
+    def add(q: str, paper: float, ours: float, reason: str, **kw: Any) -> None:
+        ratio = None if paper == 0.0 else ours / paper
+        rows.append(ScoreRow(q, paper, ours, ratio, verdict(paper, ours, **kw), reason))
+
+    add("contact ratio", PAPER["contact_ratio"], g.contact_ratio,
+        "derived from Table 1's geometry; the printed value differs in the 4th digit")
+    add("gear speed (rpm)", PAPER["gear_speed_rpm"], g.n_g_rpm,
+        "we take the speed ratio from the base radii (sliding vanishes exactly at the pitch point)")
+    add("1st mode (Hz)", PAPER["mode_1_hz"], float(modes[0]),
+        "bearing stiffness identified from this number and the next (gearlib.identification)",
+        allow_qualitative=False)
+    add("5th mode (Hz)", PAPER["mode_5_hz"], float(modes[-1]),
+        f"no bearing stiffness can: the highest mode is at least {highest_mode_bound_hz(p):.0f} Hz "
+        "(interlacing bound on the undamped model)", allow_qualitative=False)
+    add("5th state-space eigenvalue (Hz)", PAPER["mode_5_hz"], float(eig[4]),
+        "the paper's 'fifth mode' read as the 5th entry of an eigenvalue list (each mode twice): our 3rd mode",
+        allow_qualitative=False)
+    y0, y1 = resp["without_friction"]["y_p"], resp["with_friction"]["y_p"]
+    x0, x1 = resp["without_friction"]["x_p"], resp["with_friction"]["x_p"]
+    amp_reason = ("amplitude set by the unreported damping ratio and bearing damping; unit assumed m/s^2")
+    effect_reason = (f"friction changes our Y peak by {100 * (y1['peak'] / y0['peak'] - 1):+.1f} %: the pairs' "
+                     "friction forces cancel in double contact; no tested variant gives the paper's effect")
+    add("Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"], amp_reason)
+    add("Y amplitude ratio, with / without friction (paper: more than 2)", 2.0, y1["peak"] / y0["peak"],
+        effect_reason, paper_base=1.0, ours_base=1.0)
+    add("X amplitude without friction", 0.0, x0["peak"], "X is driven only by friction: exactly zero (tested)")
+    add("X amplitude with friction", PAPER["with_friction"]["x_p"]["peak"], x1["peak"],
+        "friction forces of the two pairs cancel in double contact, leaving a small X excitation",
+        paper_base=0.0, ours_base=x0["peak"])
+    for k in range(3):
+        order = f"{k + 1}xGMF"
+        add(f"Y {order} without friction", PAPER["without_friction"]["y_p"]["harmonics"][k],
+            y0["harmonics"][k], amp_reason)
+        add(f"Y {order} with friction", PAPER["with_friction"]["y_p"]["harmonics"][k], y1["harmonics"][k],
+            effect_reason, paper_base=PAPER["without_friction"]["y_p"]["harmonics"][k],
+            ours_base=y0["harmonics"][k])
+        add(f"X {order} without friction", 0.0, x0["harmonics"][k], "X is driven only by friction (tested)")
+        add(f"X {order} with friction", PAPER["with_friction"]["x_p"]["harmonics"][k], x1["harmonics"][k],
+            "small X excitation: the two pairs' friction forces cancel in double contact",
+            paper_base=0.0, ours_base=x0["harmonics"][k])
+    return rows
 
 
 def _response(p: GearParameters) -> dict[str, Any]:
@@ -72,4 +193,6 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
             "with_friction": _response(p),
         },
         "paper": PAPER,
+        "scorecard": [asdict(r) for r in score_rows(p)],
+        "figures": FIGURES,
     }

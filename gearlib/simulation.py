@@ -101,6 +101,36 @@ def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float
     return np.concatenate(([s / g.r_bp, 0.0, y_p, y_g, x_p, x_g], z[5:]))
 
 
+def _interval_model(sys_: GearSystem, t_mid: float):  # type: ignore[no-untyped-def]
+    """State matrix A(t, z) and mesh-force row on the smooth interval around ``t_mid``.
+
+    Returns ``(matrix, mesh_row)`` where ``matrix(t, z) -> (A, mu)`` with mu = F_f / N. For the
+    paper's friction model A is affine in t (precomputed segment matrices); for the regularised sign
+    or the actual sliding velocity the friction factors are recomputed from t (and z) at every call.
+    """
+    p = sys_.params
+    seg, local_mid = sys_.segment_at(t_mid, reduced=False)
+    if p.friction_is_piecewise_affine:
+        period_start = t_mid - local_mid
+        A0 = seg.A_start - (period_start + seg.segment.t_start) * seg.A_rate  # A(t) = A0 + t Ar
+        Ar, mu = seg.A_rate, seg.mu
+        return (lambda t, z: (A0 + t * Ar, mu)), seg.mesh_row
+
+    from .friction import friction_factors
+
+    k_m, c_m = (float(np.asarray(c)) for c in sys_.coefficients(t_mid)[:2])
+    g = sys_.geometry
+    actual = p.sliding_velocity_source == "actual"
+
+    def matrix(t: float, z: NDArray[np.float64]) -> tuple[NDArray[np.float64], float]:
+        speeds = (g.omega_p + z[6], g.omega_g + z[7]) if actual else None
+        ff = friction_factors(t, p, speeds)
+        coeffs = (k_m, c_m, float(ff.mu), float(ff.arm_p), float(ff.arm_g))
+        return sys_.state_matrix(coeffs, reduced=False), coeffs[2]
+
+    return matrix, seg.mesh_row
+
+
 def simulate(
     p: GearParameters,
     t_end: float = 0.05,
@@ -168,16 +198,13 @@ def simulate(
     for t0, t1 in zip(edges[:-1], edges[1:]):
         if t1 - t0 <= 1e-12 * T:
             continue
-        seg, local_mid = sys_.segment_at(0.5 * (t0 + t1), reduced=False)
-        period_start = 0.5 * (t0 + t1) - local_mid
-        A0 = seg.A_start - (period_start + seg.segment.t_start) * seg.A_rate  # A(t) = A0 + t Ar
-        Ar = seg.A_rate
+        matrix, mesh_row = _interval_model(sys_, 0.5 * (t0 + t1))
 
         def rhs(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return (A0 + t * Ar) @ y + b_full
+            return matrix(t, y)[0] @ y + b_full
 
         def jac(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return A0 + t * Ar
+            return matrix(t, y)[0]
 
         last = t1 == edges[-1]
         sel = (t_samples >= t0) & ((t_samples <= t1) if last else (t_samples < t1))
@@ -195,11 +222,11 @@ def simulate(
                 f"response grew beyond {growth_limit:g} times its static size by t = {t1:.6g} s "
                 "(unstable parameters?)"
             )
+        for i in range(m):
+            A_at[k + i], mus[k + i] = matrix(t_eval[i], sol.y[:, i])
         if m:
             states[k:k + m] = sol.y[:, :m].T
-            A_at[k:k + m] = A0[None] + t_eval[:, None, None] * Ar[None]
-            rows[k:k + m] = seg.mesh_row
-            mus[k:k + m] = seg.mu
+            rows[k:k + m] = mesh_row
             k += m
     if k != n_samples:  # pragma: no cover - guards the sampling bookkeeping
         raise SimulationError(f"internal error: {k} of {n_samples} samples filled")

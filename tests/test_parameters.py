@@ -5,9 +5,10 @@ import pytest
 from gearlib import PARAMETER_NAMES, GearParameters
 from gearlib.parameters import parse_assignment
 
-NUMERIC = [n for n in PARAMETER_NAMES if n not in ("damping_form", "friction_torque_sign")]
+CHOICES = ("damping_form", "friction_torque_sign", "friction_load_sharing", "sliding_velocity_source")
+NUMERIC = [n for n in PARAMETER_NAMES if n not in CHOICES]
 # Fields that accept zero (closed lower bound).
-ZERO_OK = {"k_fb", "zeta_mesh", "zeta_bearing", "mu0"}
+ZERO_OK = {"k_fb", "zeta_mesh", "zeta_bearing", "mu0", "friction_sign_width"}
 
 
 def test_defaults_are_table_1():
@@ -44,7 +45,7 @@ def test_out_of_range_values(name, value):
         GearParameters(**{name: value})
 
 
-@pytest.mark.parametrize("name", ["damping_form", "friction_torque_sign"])
+@pytest.mark.parametrize("name", CHOICES)
 @pytest.mark.parametrize("bad", ["", "other", 1, None])
 def test_bad_choice(name, bad):
     with pytest.raises(ValueError, match=name):

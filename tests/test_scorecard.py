@@ -1,0 +1,123 @@
+import numpy as np
+import pytest
+
+from gearlib import GearParameters
+from gearlib.friction import friction_factors
+from gearlib.geometry import gear_geometry
+from gearlib.periodic import periodic_steady_state
+from gearlib.scorecard import FIGURES, PAPER, score_rows, verdict
+from gearlib.simulation import simulate
+from gearlib.variants import VARIANTS, friction_variant_study
+
+# Regression pins: a change that silently moves a number across a verdict boundary fails here.
+EXPECTED_VERDICTS = {
+    "contact ratio": "reproduced",
+    "gear speed (rpm)": "reproduced",
+    "1st mode (Hz)": "reproduced",
+    "5th mode (Hz)": "not reproduced",
+    "5th state-space eigenvalue (Hz)": "reproduced",
+    "Y amplitude without friction": "qualitative",
+    "Y amplitude ratio, with / without friction (paper: more than 2)": "not reproduced",
+    "X amplitude without friction": "reproduced",
+    "X amplitude with friction": "not reproduced",
+    "Y 1xGMF without friction": "qualitative",
+    "Y 1xGMF with friction": "not reproduced",
+    "X 1xGMF without friction": "reproduced",
+    "X 1xGMF with friction": "not reproduced",
+    "Y 2xGMF without friction": "qualitative",
+    "Y 2xGMF with friction": "not reproduced",
+    "X 2xGMF without friction": "reproduced",
+    "X 2xGMF with friction": "not reproduced",
+    "Y 3xGMF without friction": "not reproduced",
+    "Y 3xGMF with friction": "not reproduced",
+    "X 3xGMF without friction": "reproduced",
+    "X 3xGMF with friction": "qualitative",
+}
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return score_rows()
+
+
+def test_every_reported_number_has_a_row(rows):
+    assert [r.quantity for r in rows] == list(EXPECTED_VERDICTS)
+
+
+def test_verdicts_are_pinned(rows):
+    assert {r.quantity: r.verdict for r in rows} == EXPECTED_VERDICTS
+    assert all(r.reason for r in rows)
+
+
+def test_rows_come_from_the_model(rows):
+    # The numbers move with the parameters: nothing is stored.
+    other = {r.quantity: r.ours for r in score_rows(GearParameters(zeta_mesh=0.05))}
+    ours = {r.quantity: r.ours for r in rows}
+    assert other["Y amplitude without friction"] != ours["Y amplitude without friction"]
+    ss = periodic_steady_state(GearParameters(mu0=0.0))
+    assert ours["Y 1xGMF without friction"] == pytest.approx(ss.harmonic_amplitudes("y_p")[0])
+
+
+def test_verdict_rules():
+    assert verdict(100.0, 109.0) == "reproduced"
+    assert verdict(100.0, 250.0) == "qualitative"
+    assert verdict(100.0, 400.0) == "not reproduced"
+    assert verdict(100.0, 150.0, allow_qualitative=False) == "not reproduced"
+    assert verdict(0.0, 0.0) == "reproduced" and verdict(0.0, 1.0) == "not reproduced"
+    # the friction effect must go the paper's way
+    assert verdict(527.0, 500.0, paper_base=326.0, ours_base=510.0) == "not reproduced"
+    assert verdict(527.0, 500.0, paper_base=326.0, ours_base=300.0) == "reproduced"
+
+
+def test_every_figure_has_a_chapter():
+    assert [f["figure"] for f in FIGURES] == ["2", "3a", "3b", "5", "6", "7", "8", "9", "10", "11"]
+    assert {f["shape"] for f in FIGURES} <= {"matches", "qualitative", "not reproduced"}
+
+
+def test_load_sharing_variants(params):
+    g = gear_geometry(params)
+    t = np.array([0.3, 0.95]) * g.mesh_period  # double contact, then single contact in the recess
+    eq = friction_factors(t, params)
+    full = friction_factors(t, params.replace(friction_load_sharing="full-load"))
+    single = friction_factors(t, params.replace(friction_load_sharing="single-pair"))
+    np.testing.assert_allclose(full.arm_p, eq.arm_p * np.array([2, 1]))  # n = 2, then 1
+    assert eq.mu[0] == 0.0 and single.mu[0] == pytest.approx(-params.mu0)  # pair 0 approaches
+    assert single.mu[1] == pytest.approx(params.mu0)
+
+
+def test_regularised_sign_tends_to_the_sign(params):
+    g = gear_geometry(params)
+    t = np.linspace(0.81, 0.99, 7) * g.mesh_period
+    exact = friction_factors(t, params).mu
+    narrow = friction_factors(t, params.replace(friction_sign_width=1e-6)).mu
+    np.testing.assert_allclose(narrow, exact, atol=1e-6)
+    wide = friction_factors(t, params.replace(friction_sign_width=1.0)).mu
+    assert np.all(np.abs(wide) < np.abs(exact) + 1e-15)
+
+
+def test_periodic_solver_rejects_nonlinear_variants(params):
+    for change in ({"friction_sign_width": 0.05}, {"sliding_velocity_source": "actual"}):
+        with pytest.raises(ValueError, match="simulate"):
+            periodic_steady_state(params.replace(**change))
+
+
+def test_actual_sliding_velocity_stays_close_to_nominal(params):
+    T = gear_geometry(params).mesh_period
+    nominal = simulate(params, t_end=6 * T, method="LSODA", rtol=1e-8)
+    actual = simulate(params.replace(sliding_velocity_source="actual"), t_end=6 * T, method="LSODA", rtol=1e-8)
+    scale = np.abs(nominal.acceleration[2]).max()
+    assert np.max(np.abs(actual.acceleration[2] - nominal.acceleration[2])) < 0.05 * scale
+
+
+def test_no_linear_variant_reproduces_the_paper():
+    linear = tuple(n for n, (_, ch) in VARIANTS.items()
+                   if GearParameters(**ch).friction_is_piecewise_affine)
+    study = friction_variant_study(names=linear)
+    assert [r.name for r in study] == list(linear)
+    assert not any(r.reproduces_pattern for r in study)
+    derived = study[0]
+    assert derived.without["x_peak"] == 0.0 and derived.with_["x_peak"] > 0.0
+    assert abs(derived.y_peak_ratio - 1.0) < 0.05  # friction barely moves Y in our model
+    assert PAPER["with_friction"]["y_p"]["harmonics"][2] / PAPER["without_friction"]["y_p"]["harmonics"][2] > 10
+    with pytest.raises(ValueError, match="unknown variant"):
+        friction_variant_study(names=("nope",))
