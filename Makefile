@@ -48,7 +48,7 @@ test-unit: $(STAMP)
 test-notebooks: $(STAMP)
 	$(PY) -m pytest -q -p no:cacheprovider --nbval book/ \
 	    --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-cell-timeout=300 \
-	    -o norecursedirs="_static_vendor .ipynb_checkpoints _build"
+	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
 test-book: build-book test-browser
 
