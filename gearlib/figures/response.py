@@ -310,7 +310,7 @@ def spectrum_figure(
                 ax.plot(fe[ke] + shift, ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9,
                         label="periodic solver (exact)" if col == 0 or not overlay else None)
             if col == 1 or not overlay:
-                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+                ax.legend(loc="upper right" if overlay else "best", fontsize="small", framealpha=0.85)
             if row == 0 and not overlay:
                 ax.set_title(_case_title(res))
             if row == len(dofs) - 1:
