@@ -1,0 +1,269 @@
+"""Figures of the chapter "Beyond the paper": periodic orbit check, Floquet multipliers, order plot,
+stability chart.
+
+Every function takes results of :mod:`gearlib.periodic`, :mod:`gearlib.simulation` or
+:mod:`gearlib.sweep` (and an optional ``ax``/``fig``) and returns the Figure; nothing is solved here.
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence, Union
+
+import numpy as np
+from matplotlib import colors as mcolors
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
+
+from ..equations import DOF_NAMES
+from ..periodic import SteadyState
+from ..simulation import TimeResponse
+from ..sweep import SpeedSweep, StabilityMap
+from ._style import COLORS, LABELS, new_axes, new_figure
+
+__all__ = [
+    "periodic_check_figure",
+    "floquet_multipliers_figure",
+    "order_plot_figure",
+    "stability_chart_figure",
+    "DOF_LABELS",
+    "PARAMETER_LABELS",
+]
+
+#: Colour of the k-th mesh order (k = 1, 2, 3, ...).
+ORDER_COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#8c564b", "#e377c2")
+
+#: Acceleration labels (with units) of each degree of freedom.
+DOF_LABELS = {
+    "theta_p": r"$\ddot\theta_p$ (rad/s$^2$)",
+    "theta_g": r"$\ddot\theta_g$ (rad/s$^2$)",
+    "y_p": r"$\ddot y_p$ (m/s$^2$)",
+    "y_g": r"$\ddot y_g$ (m/s$^2$)",
+    "x_p": r"$\ddot x_p$ (m/s$^2$)",
+    "x_g": r"$\ddot x_g$ (m/s$^2$)",
+}
+
+#: Axis labels of the parameters a stability chart is usually drawn over.
+PARAMETER_LABELS = {
+    "zeta_mesh": r"mesh damping ratio $\zeta_m$ (-)",
+    "zeta_bearing": r"bearing damping ratio $\zeta_b$ (-)",
+    "mu0": r"friction coefficient $\mu_0$ (-)",
+    "k_pair": r"pair stiffness $k_{pair}$ (N/m)",
+    "k_bx": r"bearing stiffness $k_{bx}$ (N/m)",
+    "k_by": r"bearing stiffness $k_{by}$ (N/m)",
+    "T_p": r"pinion torque $T_p$ (N m)",
+    "k_fb": r"motor feedback $k_{fb}$ (N m s/rad)",
+}
+
+RPM_LABEL = r"pinion speed $n_p$ (rev/min)"
+
+Multipliers = Union[SteadyState, ArrayLike]
+
+
+def _dof_check(dof: str) -> int:
+    if dof not in DOF_NAMES:
+        raise ValueError(f"dof={dof!r} is not one of {', '.join(DOF_NAMES)}")
+    return DOF_NAMES.index(dof)
+
+
+def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", fig: Figure | None = None) -> Figure:
+    """Periodic orbit against a time integration started from static equilibrium.
+
+    Left: the run's last mesh period (markers) on the periodic orbit (line). Right: the largest
+    deviation of each period of the run from the orbit, with the Floquet prediction ``C rho^n``
+    (rho the spectral radius) through the run's last periods.
+
+    The run must use the same samples per period as ``ss`` and end on a whole mesh period.
+    """
+    i = _dof_check(dof)
+    per = ss.t.size
+    T = ss.t[1] * per if per > 1 else None
+    if T is None or run.t.size < 2 or not np.isclose(run.t[1] - run.t[0], ss.t[1]):
+        raise ValueError("run: its sample step must equal the steady state's (same samples_per_period)")
+    n_periods = (run.t.size - 1) // per
+    if n_periods < 2 or not np.isclose(run.t[-1] / T, round(run.t[-1] / T), atol=1e-6):
+        raise ValueError("run: t_end must be a whole number (>= 2) of mesh periods")
+    a_run = run.acceleration[i, -1 - n_periods * per:-1].reshape(n_periods, per)
+    dev = np.abs(a_run - ss.acceleration[i][None, :]).max(axis=1)
+    scale = np.abs(ss.acceleration[i]).max()
+
+    if fig is None:
+        fig, (ax1, ax2) = new_figure(1, 2, figsize=(9.0, 3.4))
+    else:
+        ax1, ax2 = fig.subplots(1, 2)
+    ax1.plot(ss.t / T, ss.acceleration[i], color=COLORS["with"], lw=1.6, label="periodic orbit")
+    ax1.plot(ss.t / T, a_run[-1], "o", ms=3.5, mfc="none", color="k", label=f"time integration, period {n_periods}")
+    ax1.set_xlabel(LABELS["t_T"])
+    ax1.set_ylabel("acceleration " + DOF_LABELS[dof])
+    ax1.legend(loc="best", fontsize=8)
+    n = np.arange(1, n_periods + 1)
+    ax2.semilogy(n, dev / scale, ".", color="k", ms=4, label="time integration - periodic orbit")
+    rho = ss.spectral_radius
+    ref = (dev[n_periods // 4] / scale) * rho ** (n - n[n_periods // 4])
+    ax2.semilogy(n, ref, "--", color=COLORS["mode"], lw=1.2, label=rf"$\propto |\lambda|_{{max}}^n$, $|\lambda|_{{max}}$ = {rho:.3f}")
+    ax2.set_xlabel("mesh period $n$ of the run (-)")
+    ax2.set_ylabel("max deviation / max $|a|$ (-)")
+    ax2.legend(loc="best", fontsize=8)
+    return fig
+
+
+def _multiplier_sets(multipliers: Multipliers | Mapping[str, Multipliers]) -> dict[str, np.ndarray]:
+    if isinstance(multipliers, Mapping):
+        sets = dict(multipliers)
+    else:
+        sets = {"": multipliers}
+    out = {}
+    for label, m in sets.items():
+        lam = np.atleast_1d(np.asarray(m.floquet_multipliers if isinstance(m, SteadyState) else m)).astype(complex)
+        if lam.ndim != 1 or lam.size == 0 or not np.all(np.isfinite(lam)):
+            raise ValueError("multipliers: expected a SteadyState or a non-empty 1-D array of finite complex numbers")
+        out[label] = lam
+    if not out:
+        raise ValueError("multipliers: empty mapping")
+    return out
+
+
+def floquet_multipliers_figure(
+    multipliers: Multipliers | Mapping[str, Multipliers], ax: Axes | None = None
+) -> Figure:
+    """Floquet multipliers in the complex plane with the unit circle (stability boundary).
+
+    ``multipliers``: a :class:`~gearlib.periodic.SteadyState`, an array of multipliers, or a dict
+    label -> either of them (several parameter sets in one plot).
+    """
+    sets = _multiplier_sets(multipliers)
+    fig, ax = new_axes(ax, figsize=(4.6, 4.4))
+    phi = np.linspace(0.0, 2.0 * np.pi, 361)
+    ax.plot(np.cos(phi), np.sin(phi), color=COLORS["paper"], lw=1.0, label="unit circle $|\\lambda| = 1$")
+    markers = ("o", "x", "s", "^", "D")
+    palette = (COLORS["with"], COLORS["without"], COLORS["pinion"], COLORS["gear"], COLORS["mode"])
+    r_max = 1.0
+    for j, (label, lam) in enumerate(sets.items()):
+        rho = float(np.abs(lam).max())
+        r_max = max(r_max, rho)
+        text = (f"{label}: " if label else "") + rf"$|\lambda|_{{max}}$ = {rho:.4f}"
+        ax.plot(lam.real, lam.imag, markers[j % len(markers)], color=palette[j % len(palette)],
+                mfc="none" if j % 2 == 0 else None, ms=6, ls="none", label=text)
+    lim = 1.1 * r_max
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.axhline(0.0, color="0.8", lw=0.6, zorder=0)
+    ax.axvline(0.0, color="0.8", lw=0.6, zorder=0)
+    ax.set_xlabel(r"Re $\lambda$ (-)")
+    ax.set_ylabel(r"Im $\lambda$ (-)")
+    ax.legend(loc="upper left", fontsize=7, framealpha=0.9)
+    return fig
+
+
+def _spans(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Index ranges [start, stop] of the runs of True in a boolean array."""
+    edges = np.diff(np.concatenate(([0], mask.astype(int), [0])))
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1))
+
+
+def order_plot_figure(
+    sweep: SpeedSweep,
+    resonances: Mapping[int, ArrayLike] | None = None,
+    *,
+    operating_rpm: float | None = None,
+    dofs: Sequence[str] | None = None,
+    fig: Figure | None = None,
+) -> Figure:
+    """Order plot: acceleration amplitude at k GMF over pinion speed, one panel per DOF (log scale).
+
+    ``resonances``: {k: speeds (rpm)} as from :func:`gearlib.sweep.resonance_speeds`; drawn as
+    vertical dotted lines in the colour of order k (only those inside the speed range).
+    ``operating_rpm``: a speed to mark (e.g. the paper's 1485 rpm). Speeds where the periodic orbit is
+    unstable (``sweep.stable`` False) are shaded. A DOF with no response at all (e.g. the x motion
+    without friction) shows a note instead of lines.
+    """
+    dofs = list(sweep.amplitudes) if dofs is None else list(dofs)
+    if not dofs:
+        raise ValueError("dofs: no degree of freedom to draw")
+    for d in dofs:
+        if d not in sweep.amplitudes:
+            raise ValueError(f"dofs: {d!r} is not in the sweep (it holds {', '.join(sweep.amplitudes)})")
+    n = len(dofs)
+    if fig is None:
+        fig, axes = new_figure(n, 1, figsize=(8.0, 1.0 + 2.4 * n), sharex=True, squeeze=False)
+        axes = axes[:, 0]
+    else:
+        axes = np.atleast_1d(fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0])
+    s = sweep.speeds_rpm
+    lo, hi = float(s.min()), float(s.max())
+    pad = 0.02 * (hi - lo) if hi > lo else max(1.0, 0.05 * lo)
+    single = s.size == 1
+    unstable_spans = _spans(~np.asarray(sweep.stable, dtype=bool))
+    for ax, d in zip(axes, dofs):
+        amp = sweep.amplitudes[d]
+        for k in range(amp.shape[1]):
+            a = np.where(amp[:, k] > 0, amp[:, k], np.nan)
+            ax.plot(s, a, "o" if single else "-", color=ORDER_COLORS[k % len(ORDER_COLORS)], lw=1.3, ms=5,
+                    label=f"{k + 1} × GMF")
+        if not np.any(amp > 0):
+            ax.text(0.5, 0.5, "no response in this direction", transform=ax.transAxes, ha="center", va="center",
+                    color=COLORS["paper"])
+        else:
+            ax.set_yscale("log")
+        for j, (i0, i1) in enumerate(unstable_spans):
+            ax.axvspan(s[i0] - (pad if single else 0.0), s[i1] + (pad if single else 0.0), color="0.85", zorder=0,
+                       label="unstable orbit" if j == 0 else None)
+        if resonances:
+            for k, speeds in resonances.items():
+                for j, v in enumerate(np.atleast_1d(np.asarray(speeds, dtype=float))):
+                    if lo - pad <= v <= hi + pad:
+                        ax.axvline(v, color=ORDER_COLORS[(k - 1) % len(ORDER_COLORS)], ls=":", lw=1.0, alpha=0.8)
+        if operating_rpm is not None:
+            ax.axvline(operating_rpm, color="k", ls="--", lw=1.2, label=f"{operating_rpm:.0f} rpm")
+        ax.set_ylabel("amplitude of\n" + DOF_LABELS.get(d, d))
+    axes[0].legend(loc="upper left", fontsize=7, ncol=5, framealpha=0.9)
+    axes[-1].set_xlabel(RPM_LABEL)
+    axes[-1].set_xlim(lo - pad, hi + pad)
+    if resonances:
+        axes[0].set_title(r"dotted: resonance speeds $k \cdot$ GMF $= f_n$ (colour of order $k$)", fontsize=8)
+    return fig
+
+
+def stability_chart_figure(
+    smap: StabilityMap,
+    ax: Axes | None = None,
+    *,
+    speed_lines: Mapping[str, float] | None = None,
+    value_label: str | None = None,
+) -> Figure:
+    """Colour map of the spectral radius over speed and a second parameter, with the contour |lambda| = 1.
+
+    The colour scale is centred on 1 (blue: stable, red: parametrically unstable). ``speed_lines``:
+    {label: speed (rpm)} drawn as dashed vertical lines (e.g. the parametric resonance speeds
+    GMF = 2 f_n / j).
+    """
+    rho = np.asarray(smap.spectral_radius, dtype=float)
+    if rho.shape != (smap.values.size, smap.speeds_rpm.size) or rho.size == 0:
+        raise ValueError("smap: spectral_radius must have shape (len(values), len(speeds_rpm))")
+    fig, ax = new_axes(ax, figsize=(7.5, 3.8))
+    lo = min(float(rho.min()), 1.0 - 1e-3)
+    hi = max(float(rho.max()), 1.0 + 1e-3)
+    norm = mcolors.TwoSlopeNorm(vmin=lo, vcenter=1.0, vmax=hi)
+    mesh = ax.pcolormesh(smap.speeds_rpm, smap.values, rho, cmap="RdBu_r", norm=norm, shading="nearest")
+    cb = fig.colorbar(mesh, ax=ax)
+    cb.set_label(r"spectral radius $|\lambda|_{max}$ (-)")
+    unstable = smap.unstable
+    if unstable.any() and min(rho.shape) >= 2:
+        ax.contour(smap.speeds_rpm, smap.values, rho, levels=[1.0], colors="k", linewidths=1.4)
+        ax.plot([], [], color="k", lw=1.4, label=r"$|\lambda|_{max} = 1$")
+    if not unstable.any():
+        ax.text(0.02, 0.95, "stable everywhere on this grid", transform=ax.transAxes, ha="left", va="top",
+                fontsize=8, bbox={"fc": "white", "alpha": 0.8, "lw": 0})
+    if speed_lines:
+        s_lo, s_hi = float(smap.speeds_rpm.min()), float(smap.speeds_rpm.max())
+        for label, v in speed_lines.items():
+            if s_lo <= v <= s_hi:
+                ax.axvline(v, color=COLORS["mode"], ls="--", lw=1.2)
+                ax.annotate(label, (v, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -3),
+                            textcoords="offset points", ha="left", va="top", fontsize=8, color=COLORS["mode"])
+    ax.set_xlabel(RPM_LABEL)
+    ax.set_ylabel(value_label or PARAMETER_LABELS.get(smap.name, smap.name))
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="lower left", fontsize=8)
+    return fig

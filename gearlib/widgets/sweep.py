@@ -1,0 +1,64 @@
+"""Widget of the chapter "Beyond the paper": speed range and friction coefficient -> the order plot.
+
+The speed range is not a field of :class:`~gearlib.parameters.GearParameters`, so this builder wraps
+:func:`gearlib.widgets._base.parameter_widget` (which owns ``mu0``) and redraws through the same
+``draw`` when the range slider moves. Each redraw is one :func:`gearlib.sweep.speed_sweep` of
+``n_speeds`` periodic steady states (a few ms each) and the order plot.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as w
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..figures.sweep import order_plot_figure
+from ..parameters import GearParameters
+from ..sweep import resonance_speeds, speed_sweep
+from ._base import parameter_widget
+
+__all__ = ["sweep_widget"]
+
+
+def sweep_widget(
+    base: GearParameters | None = None,
+    n_speeds: int = 120,
+    speed_range: tuple[float, float] = (200.0, 3000.0),
+    orders: int = 3,
+) -> w.VBox:
+    """Sliders for the sweep range (min/max pinion speed, rpm) and ``mu0`` -> order plot of Y and X.
+
+    Returns a VBox (controls, status, figure output) holding the order plot of
+    :func:`gearlib.figures.sweep.order_plot_figure` for ``base`` over ``speed_range``, with the
+    resonance speeds k GMF = f_n and the base speed marked.
+    """
+    base = GearParameters() if base is None else base
+    if not isinstance(n_speeds, int) or n_speeds < 1:
+        raise ValueError(f"n_speeds={n_speeds!r} is invalid: must be an integer >= 1")
+    lo, hi = (float(v) for v in speed_range)
+    if not 0.0 < lo <= hi:
+        raise ValueError(f"speed_range={speed_range!r} is invalid: need 0 < min <= max (rpm)")
+    style = {"description_width": "initial"}
+    rng = w.FloatRangeSlider(value=(lo, hi), min=50.0, max=max(6000.0, hi), step=50.0, readout_format=".0f",
+                             description="speed range (rpm)", style=style, continuous_update=False,
+                             layout=w.Layout(width="420px"))
+    mu0 = w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, readout_format=".2f", description="μ0",
+                        style=style)
+
+    def draw(p: GearParameters) -> Figure:
+        a, b = rng.value
+        speeds = np.linspace(a, b, n_speeds) if b > a else np.array([a])
+        sweep = speed_sweep(p, speeds, orders=orders)
+        return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm)
+
+    box = parameter_widget({"mu0": mu0}, draw, base)
+    controls, status, out = box.children
+
+    def nudge(*_: Any) -> None:
+        # Re-run parameter_widget's redraw: it observes mu0 only, so announce an unchanged mu0 value.
+        mu0.notify_change({"name": "value", "old": mu0.value, "new": mu0.value, "owner": mu0, "type": "change"})
+
+    rng.observe(nudge, names="value")
+    return w.VBox([w.HBox([rng, *controls.children], layout=controls.layout), status, out])
