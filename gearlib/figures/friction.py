@@ -7,6 +7,7 @@ curves are the paper's Figs. 3a and 3b.
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -217,26 +218,26 @@ def friction_power_figure(
 
 
 def friction_summary_figure(p: GearParameters, n_periods: float = 1.0, mesh_force: float | None = None) -> Figure:
-    """Friction force, torques and power (for ``p.friction_torque_sign``) in one figure: the widget's view."""
+    """Friction force (top, N) and friction power for ``p.friction_torque_sign`` (bottom, W): the widget's view.
+
+    Kept light (two panels, no legend) so that a widget redraw stays fast.
+    """
     N = reference_mesh_load(p) if mesh_force is None else float(mesh_force)
     t, T = _time(p, n_periods, n=801)
     ff = friction_force(t, N, p)
-    t_fp, t_fg = friction_torques(t, N, p)
     pf = friction_power(t, N, p)
-    fig, (a1, a2, a3) = new_figure(3, 1, figsize=(7.0, 6.4), sharex=True)
+    # Fixed margins instead of _style's constrained layout: its layout pass is a third of a redraw.
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True,
+                                 gridspec_kw={"left": 0.12, "right": 0.98, "bottom": 0.11, "top": 0.93,
+                                              "hspace": 0.08})
     x = t / T
     a1.plot(x, ff, color=COLORS["with"], lw=2.0)
-    a2.plot(x, t_fp, color=COLORS["pinion"], lw=2.0, label="$T_{fp}$ (pinion)")
-    a2.plot(x, t_fg, color=COLORS["gear"], lw=2.0, ls="--", label="$T_{fg}$ (gear)")
-    a3.plot(x, pf, color=COLORS["with"] if p.friction_torque_sign == "dissipative" else COLORS["paper"], lw=2.0)
-    for a in (a1, a2, a3):
+    a2.plot(x, pf, color=COLORS["with"] if p.friction_torque_sign == "dissipative" else COLORS["paper"], lw=2.0)
+    for a in (a1, a2):
         a.axhline(0.0, color="k", lw=0.6)
         _pitch_marks(a, p, n_periods)
-    a1.set_ylabel("$F_f$ (N)")
-    a2.set_ylabel("torque (N m)")
-    a3.set_ylabel("$P_f$ (W)")
-    a3.set_xlabel(LABELS["t_T"])
-    a2.legend(fontsize=8, loc="upper left")
-    a1.set_title(f"mesh load N = {N:.0f} N, μ0 = {p.mu0:g}, sign of T_fg: {p.friction_torque_sign}",
-                 fontsize=10)
+    a1.set_ylabel("friction force $F_f$ (N)")
+    a2.set_ylabel("friction power $P_f$ (W)")
+    a2.set_xlabel(LABELS["t_T"])
+    a1.set_title(f"mesh load N = {N:.0f} N, μ0 = {p.mu0:g}, sign of T_fg: {p.friction_torque_sign}", fontsize=10)
     return fig

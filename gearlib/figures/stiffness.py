@@ -53,7 +53,8 @@ def mesh_stiffness_figure(p: GearParameters, n_periods: int = 3, ax: Axes | None
             va="top", fontsize=9)
     ax.set_xlim(0.0, n_periods * T * ms)
     ax.set_ylim(0.0, 2.6 * p.k_pair)
-    ax.set_yticks(np.array([0.0, 1.0, 2.0]) * p.k_pair)
+    ticks = np.array([0.0, 1.0, 2.0]) * p.k_pair
+    ax.set_yticks(ticks, labels=["0", f"{p.k_pair:.3g}", f"{2 * p.k_pair:.3g}"])  # no offset text
     ax.set_xlabel(LABELS["t_ms"])
     ax.set_ylabel(LABELS["K_m"])
     top = ax.secondary_xaxis("top", functions=(lambda x: x / (T * ms), lambda u: u * T * ms))
