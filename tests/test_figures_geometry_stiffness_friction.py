@@ -23,11 +23,10 @@ from gearlib.widgets.friction import friction_widget
 from gearlib.widgets.stiffness import stiffness_widget
 
 DEFAULT = GearParameters()
-# Edge inputs: contact ratio just below 2 and just above 1, no friction, the printed torque sign.
+# Edge inputs: contact ratio just below 2 and just above 1; no friction and the printed torque sign (EDGE).
 NEAR_TWO = DEFAULT.replace(h_a=1.59e-3)
 NEAR_ONE = DEFAULT.replace(h_a=0.76e-3)
 NO_FRICTION = DEFAULT.replace(mu0=0.0)
-PRINTED = DEFAULT.replace(friction_torque_sign="as-printed")
 EDGE = NEAR_TWO.replace(mu0=0.0, friction_torque_sign="as-printed")
 
 
