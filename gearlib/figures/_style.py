@@ -4,13 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg", force=False)  # headless default; Jupyter's inline backend overrides it
-
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.axes import Axes  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+# No backend is forced here: Matplotlib picks a headless one where there is no display, and a
+# notebook keeps its inline backend.
+import matplotlib.pyplot as plt
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 #: Colours used consistently across chapters.
 COLORS = {
