@@ -1,0 +1,94 @@
+"""Widget of the chapter "What the paper leaves out": pick a friction-model variant, move mu0.
+
+The dropdown lists the linear variants of :data:`gearlib.variants.VARIANTS` (those whose friction is
+piecewise affine in time, so the exact periodic solver applies: tens of milliseconds per solve). The
+nonlinear variants ("tanh", "actual-velocity") need a time integration of several seconds and are
+left out; the chapter runs them once. Each change solves the steady state twice, with mu0 = 0 and with
+the slider's mu0, and redraws :func:`gearlib.figures.scorecard.variant_response_figure`.
+
+The dropdown's value is a variant name, not a parameter, so this builder follows the pattern of
+:func:`gearlib.widgets._base.parameter_widget` (Output + redraw on observe, errors shown as a
+message, default figure drawn at creation) without using it.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as w
+import matplotlib.pyplot as plt
+from IPython.display import display
+from matplotlib.figure import Figure
+
+from ..figures.response import message_figure
+from ..figures.scorecard import variant_response_figure
+from ..parameters import GearParameters
+from ..periodic import ParametricInstabilityError, periodic_steady_state
+from ..variants import VARIANTS
+
+__all__ = ["linear_variants", "variant_widget"]
+
+
+def linear_variants(base: GearParameters | None = None) -> list[str]:
+    """Names of the variants the periodic solver can handle (piecewise-affine friction)."""
+    base = GearParameters() if base is None else base
+    return [name for name, (_, changes) in VARIANTS.items() if base.replace(**changes).friction_is_piecewise_affine]
+
+
+def _light_figure() -> Figure:
+    """Fixed margins instead of constrained layout: the layout engine would dominate every redraw."""
+    fig = Figure(figsize=(10.0, 5.4))
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.1, top=0.93, hspace=0.15, wspace=0.25)
+    return fig
+
+
+def variant_figure(name: str, mu0: float, base: GearParameters | None = None) -> Figure:
+    """The widget's figure for one variant and one mu0 (raises ValueError for bad input)."""
+    base = GearParameters() if base is None else base
+    if name not in VARIANTS:
+        raise ValueError(f"variant={name!r} is invalid: valid names are {', '.join(VARIANTS)}")
+    desc, changes = VARIANTS[name]
+    p = base.replace(**changes).replace(mu0=mu0)
+    if not p.friction_is_piecewise_affine:
+        raise ValueError(f"variant={name!r} is nonlinear (time integration only); choose a linear variant")
+    without, with_ = periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
+    return variant_response_figure(without, with_, title=f"{name}: {desc}", fig=_light_figure())
+
+
+def variant_widget(base: GearParameters | None = None) -> w.VBox:
+    """Dropdown (linear friction-model variants) and a mu0 slider -> Y/X steady state and harmonics.
+
+    Returns a VBox ``[controls, status, output]``; the output holds the figure of the default variant
+    ("derived", our model) at ``base.mu0``. Invalid input or a missing steady state shows a message.
+    """
+    base = GearParameters() if base is None else base
+    style = {"description_width": "initial"}
+    names = linear_variants(base)
+    dropdown = w.Dropdown(options=names, value=names[0], description="variant", style=style)
+    slider = w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, description="μ0", style=style,
+                           readout_format=".2f", continuous_update=False)
+    description = w.HTML()
+    status = w.HTML()
+    out = w.Output()
+
+    def redraw(*_: Any) -> None:
+        description.value = f"<i>{VARIANTS[dropdown.value][0]}</i>"
+        try:
+            fig = variant_figure(dropdown.value, slider.value, base)
+        except ValueError as exc:
+            status.value = f"<b>Invalid input:</b> {exc}"
+            return
+        except ParametricInstabilityError as exc:
+            status.value = f"<b>No steady state:</b> {exc}."
+            fig = message_figure(f"No steady state for these parameters:\n{exc}.")
+        else:
+            status.value = ""
+        with out:
+            out.clear_output(wait=True)
+            display(fig)
+        plt.close(fig)
+
+    for c in (dropdown, slider):
+        c.observe(redraw, names="value")
+    redraw()
+    return w.VBox([w.HBox([dropdown, slider, description], layout=w.Layout(flex_flow="row wrap")), status, out])
