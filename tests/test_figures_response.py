@@ -54,13 +54,17 @@ def _ylabels(fig):
     return [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel()]
 
 
+def _acc_unit(label):
+    return "m/s$^2$" in label or "m/s²" in label
+
+
 @pytest.mark.parametrize("overlay", [False, True])
 def test_time_response_figure_from_steady_states(steady, overlay):
     fig = time_response_figure(*steady, n_periods=3, overlay=overlay)
     assert isinstance(fig, Figure)
     assert len(fig.axes) == (2 if overlay else 4)
-    assert all("m/s$^2$" in lab for lab in _ylabels(fig))
-    assert fig.axes[-1].get_xlabel() == "time $t$ (ms)"
+    assert _ylabels(fig) and all(_acc_unit(lab) for lab in _ylabels(fig))
+    assert fig.axes[-1].get_xlabel() == ("time t (ms)" if overlay else "time $t$ (ms)")
     # Three mesh periods of the 128-sample orbit plus the closing sample.
     assert fig.axes[0].lines[0].get_xydata().shape == (3 * 128 + 1, 2)
 
@@ -85,7 +89,7 @@ def test_time_response_figure_rejects_bad_input(steady):
 
 def test_transient_and_check_figures(runs, steady):
     fig = transient_figure(runs[1], steady[1])
-    assert len(fig.axes) == 2 and all("m/s$^2$" in lab for lab in _ylabels(fig))
+    assert len(fig.axes) == 2 and all(_acc_unit(lab) for lab in _ylabels(fig))
     assert len(transient_figure(runs[0]).axes) == 2
     fig = periodic_check_figure(runs[1], steady[1], n_periods=2)
     assert len(fig.axes) == 2
@@ -99,7 +103,8 @@ def test_transient_and_check_figures(runs, steady):
 def test_spectrum_figure(steady, runs, slow_steady, overlay):
     fig = spectrum_figure(*steady, overlay=overlay)
     assert len(fig.axes) == (2 if overlay else 4)
-    assert fig.axes[-1].get_xlabel() == "frequency $f$ (Hz)"
+    assert fig.axes[-1].get_xlabel() == ("frequency f (Hz)" if overlay else "frequency $f$ (Hz)")
+    assert all(_acc_unit(lab) for lab in _ylabels(fig))
     fig = spectrum_figure(*runs, exact=steady, n_periods=8, overlay=overlay)
     assert len(fig.axes) == (2 if overlay else 4)
     fig = spectrum_figure(*slow_steady, orders=3, f_max_hz=500.0, overlay=overlay)

@@ -41,6 +41,10 @@ Result = Union[SteadyState, TimeResponse]
 MS = 1e3  # s -> ms
 _DOF_LABEL = {"y_p": LABELS["a_y"], "x_p": LABELS["a_x"]}
 _DOF_SHORT = {"y_p": "Y", "x_p": "X"}
+# Plain-Unicode labels for the light (overlay) variants drawn by the widgets: mathtext costs a
+# noticeable part of every redraw.
+_PLAIN = {"t_ms": "time t (ms)", "f_hz": "frequency f (Hz)",
+          "y_p": "pinion acceleration ÿp (m/s²)", "x_p": "pinion acceleration ẍp (m/s²)"}
 
 
 # --- small helpers (presentation only) ----------------------------------------------------------
@@ -64,9 +68,11 @@ def _check_periods(n_periods: int) -> int:
     return int(n_periods)
 
 
-def _dof_label(dof: str) -> str:
-    unit = "rad/s$^2$" if dof.startswith("theta") else "m/s$^2$"
-    return _DOF_LABEL.get(dof, f"acceleration of ${dof}$ ({unit})")
+def _dof_label(dof: str, plain: bool = False) -> str:
+    unit = "rad/s²" if dof.startswith("theta") else "m/s²"
+    if plain:
+        return _PLAIN.get(dof, f"acceleration of {dof} ({unit})")
+    return _DOF_LABEL.get(dof, f"acceleration of {dof} ({unit})")
 
 
 def _case(result: Result) -> str:
@@ -121,6 +127,13 @@ def _paper_value(case: str, dof: str) -> dict | None:
 
 
 # --- time domain ---------------------------------------------------------------------------------
+def _peak(result: Result, dof: str, n_periods: int) -> float:
+    """Peak |a|: the solver's (with the one-sided limits at the jumps) or the run window's maximum."""
+    if isinstance(result, SteadyState):
+        return result.peak_of(dof)
+    return float(np.max(np.abs(_steady_series(result, dof, n_periods)[1])))
+
+
 def time_response_figure(
     without: Result,
     with_: Result,
@@ -134,10 +147,10 @@ def time_response_figure(
     """Paper Figs. 7 and 8: steady-state pinion accelerations without and with friction.
 
     A grid of (dof) rows x (without, with) columns over ``n_periods`` mesh periods, rows sharing
-    their vertical scale; with ``overlay=True`` one column, both cases in each panel (lighter to
-    draw, used by the widget). With ``paper=True`` the paper's reported amplitudes are drawn as grey
-    lines at +/- the value (for Y with friction the paper gives only a lower bound, "more than twice";
-    dotted).
+    their vertical scale. With ``overlay=True``: one column, both cases in each panel, the peaks in
+    the panel titles and a single legend (lighter to draw; used by the widget). With ``paper=True``
+    the paper's reported amplitudes are drawn as grey lines at +/- the value (dotted for Y with
+    friction, where the paper gives only a lower bound, "more than twice").
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
@@ -147,31 +160,42 @@ def time_response_figure(
                                sharex=True, sharey="row", squeeze=False)
     else:
         axes = np.array(fig.subplots(len(dofs), ncols, sharex=True, sharey="row", squeeze=False))
-    for col, res in enumerate(cases):
-        case = _case(res)
-        for row, dof in enumerate(dofs):
+    for row, dof in enumerate(dofs):
+        summary = []
+        for col, res in enumerate(cases):
+            case = _case(res)
             ax = axes[row, 0 if overlay else col]
             t, a = _steady_series(res, dof, n_periods)
-            name = _case_title(res) if overlay else "this model"
-            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=f"{name}: peak {np.max(np.abs(a)):.0f}")
+            peak = _peak(res, dof, n_periods)
+            label = _case_title(res) if overlay else f"this model: peak {peak:.0f}"
+            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=label)
             ref = _paper_value(case, dof) if paper else None
+            bound = case == "with" and dof == "y_p"
             if ref is not None and ref["peak"] > 0.0:
-                bound = case == "with" and dof == "y_p"
-                label = f"paper{', ' + case if overlay else ''}: {'more than ' if bound else ''}{ref['peak']:.0f}"
+                paper_label = f"paper: {'more than ' if bound else ''}{ref['peak']:.0f}"
+                if overlay:
+                    paper_label = "paper's amplitude" if row == 0 and col == 0 else None
                 for sign in (1.0, -1.0):
                     ax.axhline(sign * ref["peak"], color=COLORS["paper"], ls=":" if bound else "--", lw=1.0,
-                               label=label if sign > 0 else None)
-            if col == 1 or not overlay:
+                               label=paper_label if sign > 0 else None)
+            paper_text = "" if ref is None else f" (paper {'> ' if bound else ''}{ref['peak']:.0f})"
+            summary.append(f"{peak:.0f}{paper_text} {case}")
+            if not overlay:
                 ax.axhline(0.0, color="0.8", lw=0.6, zorder=0)
                 ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
-            if row == 0 and not overlay:
-                ax.set_title(_case_title(res))
-            if row == len(dofs) - 1:
-                ax.set_xlabel(LABELS["t_ms"])
-            if col == 0:
-                ax.set_ylabel(_dof_label(dof))
+                if row == 0:
+                    ax.set_title(_case_title(res))
+        if overlay:
+            axes[row, 0].set_title(f"{_DOF_SHORT.get(dof, dof)} peak: " + ", ".join(summary) + " friction",
+                                   fontsize="medium")
+        axes[row, 0].set_ylabel(_dof_label(dof, plain=overlay))
     if overlay:
-        axes[0, 0].set_title("Steady state without and with friction")
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        order = sorted(range(len(labels)), key=lambda i: labels[i].startswith("paper"))  # paper last
+        axes[0, 0].legend([handles[i] for i in order], [labels[i] for i in order], loc="upper right",
+                          fontsize="small", framealpha=0.85, ncols=3)
+    for ax in axes[-1]:
+        ax.set_xlabel(_PLAIN["t_ms"] if overlay else LABELS["t_ms"])
     return fig
 
 
@@ -309,14 +333,16 @@ def spectrum_figure(
                 ke = fe <= f_max
                 ax.plot(fe[ke] + shift, ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9,
                         label="periodic solver (exact)" if col == 0 or not overlay else None)
-            if col == 1 or not overlay:
-                ax.legend(loc="upper right" if overlay else "best", fontsize="small", framealpha=0.85)
+            if not overlay:
+                ax.legend(loc="best", fontsize="small", framealpha=0.85)
+            elif col == 1 and row == 0:
+                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)  # one legend: same colours below
             if row == 0 and not overlay:
                 ax.set_title(_case_title(res))
             if row == len(dofs) - 1:
-                ax.set_xlabel(LABELS["f_hz"])
+                ax.set_xlabel(_PLAIN["f_hz"] if overlay else LABELS["f_hz"])
             if col == 0:
-                ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s$^2$)")
+                ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)")
     for ax in axes[:, 0]:
         ax.set_ylim(bottom=0.0)  # after all lines are drawn: the shared top keeps the row's largest line
     if overlay:
@@ -375,7 +401,7 @@ def harmonic_bars_figure(
             ax.bar_label(rects, labels=["" if np.isnan(v) else f"{v:.0f}" for v in vals], fontsize=6.5,
                          padding=1, rotation=90)
         ax.set_xticks(k, [f"{kk}$\\times$GMF\n{kk * gmf:.0f} Hz" for kk in k])
-        ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s$^2$)")
+        ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)")
         ax.set_title(f"pinion {_DOF_SHORT.get(dof, dof)} direction")
         ax.margins(y=0.18)
         ax.set_ylim(bottom=0.0)

@@ -48,7 +48,7 @@ def _light_figure() -> Figure:
     The book's figures use constrained layout; here the layout engine would cost about a third of
     every redraw, so the margins are fixed instead (the panels and labels are always the same).
     """
-    fig = Figure(figsize=(8.0, 5.2))
+    fig = Figure(figsize=(8.0, 5.2), dpi=80)  # fewer pixels to render per change
     fig.subplots_adjust(left=0.11, right=0.98, bottom=0.1, top=0.93, hspace=0.12)
     return fig
 
