@@ -261,7 +261,7 @@ def identification_figure(
     ax2.clabel(cs, fmt="%.0f Hz", fontsize=7)
     i, j = np.unravel_index(np.argmin(top), top.shape)
     ax2.plot(grid[j], grid[i], "o", mfc="none", mec="w", ms=9, mew=1.5)
-    ax2.annotate(f"min {top[i, j]:.0f} Hz\n(paper: 1255 Hz)", (grid[j], grid[i]), textcoords="offset points",
+    ax2.annotate(f"min {top[i, j]:.0f} Hz\n(paper: {PAPER['mode_5_hz']:.0f} Hz)", (grid[j], grid[i]), textcoords="offset points",
                  xytext=(8, 8), color="w", fontsize=8)
     ax2.plot(p.k_bx, p.k_by, "*", color=COLORS["with"], ms=11, mec="w", label="book's defaults")
     ax2.set_xscale("log")
