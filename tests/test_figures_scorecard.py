@@ -20,7 +20,7 @@ from gearlib.figures.scorecard import (
 )
 from gearlib.periodic import periodic_steady_state
 from gearlib.scorecard import FIGURES, ScoreRow, score_rows
-from gearlib.variants import VARIANTS, friction_variant_study
+from gearlib.variants import VARIANTS, VariantResult, friction_variant_study
 from gearlib.widgets.variants import linear_variants, variant_figure, variant_widget
 
 
@@ -67,12 +67,25 @@ def test_figure_table_lists_every_figure():
     assert "{doc}" not in figure_table(links=False)
 
 
-def test_variant_table_from_linear_variants():
-    results = friction_variant_study(names=("derived", "single-pair"))
+def _fake_result(name, y0, y1):
+    side = {"y_peak": y0, "x_peak": 0.0, "y": [1.0, 2.0, 3.0], "x": [0.0, 0.0, 0.0]}
+    other = {"y_peak": y1, "x_peak": 5.0, "y": [1.0, 2.0, 30.0], "x": [400.0, 1.0, 1.0]}
+    return VariantResult(name, "a test", side, other, y1 / y0, True, "periodic")
+
+
+def test_variant_table_rows():
+    results = [_fake_result("derived", 100.0, 101.0), _fake_result("single-pair", 100.0, 250.0)]
     md = variant_table(results)
     lines = _table_lines(md)
     assert len(lines) == 2 + 1 + 2  # header, separator, paper, two variants
     assert "paper" in lines[2] and "single-pair" in lines[4]
+    assert "| 2.500 |" in lines[4] and lines[4].endswith("| yes |")
+
+
+def test_variant_study_feeds_the_table():
+    """One real (linear, fast) variant through the study and the table."""
+    md = variant_table(friction_variant_study(names=("derived",)))
+    assert "| derived | periodic |" in md
 
 
 def test_paper_vs_ours_figure(rows):
