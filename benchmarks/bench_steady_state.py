@@ -119,7 +119,8 @@ def main() -> None:
 
     matplotlib.use("Agg")
     box = time_response_widget()
-    slider = next(c for c in box.children[0].children if getattr(c, "description", "").startswith("mu"))
+    slider = box.children[0].children[0]
+    assert slider.description == "μ0", slider.description
     times = []
     for v in (0.05, 0.15, 0.1, 0.2, 0.12):
         t0 = time.perf_counter()
