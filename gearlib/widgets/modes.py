@@ -1,0 +1,47 @@
+"""Widget of the chapter on the linear modes: bearing stiffness and damping -> FRF and modal table."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import ipywidgets as w
+from matplotlib.figure import Figure
+
+from ..figures.modes import Quantity, frequency_response_figure, modal_table
+from ..modal import modal_analysis
+from ..parameters import GearParameters
+from ._base import parameter_widget
+
+__all__ = ["modes_widget"]
+
+
+def modes_widget(base: GearParameters | None = None, quantity: Quantity = "acceleration") -> w.VBox:
+    """Sliders for k_by, k_bx (log scale, N/m), zeta_mesh, zeta_bearing and a damping-form toggle.
+
+    Every change redraws :func:`gearlib.figures.modes.frequency_response_figure` (``quantity`` of
+    the response; the y panel only and no legend, so that a redraw stays within 0.3 s; the line styles
+    are those of the chapter's figures) and the modal table of the same parameters, shown as text
+    beside the figure.
+    """
+    base = GearParameters() if base is None else base
+    style: dict[str, Any] = {"description_width": "initial"}
+    log = dict(base=10, min=7.0, max=9.5, step=0.05, readout_format=".3g", style=style)
+    controls: dict[str, w.ValueWidget] = {
+        "k_by": w.FloatLogSlider(value=base.k_by, description="k_by (N/m)", **log),
+        "k_bx": w.FloatLogSlider(value=base.k_bx, description="k_bx (N/m)", **log),
+        "zeta_mesh": w.FloatSlider(value=base.zeta_mesh, min=0.0, max=0.5, step=0.01, description="zeta_mesh",
+                                   style=style),
+        "zeta_bearing": w.FloatSlider(value=base.zeta_bearing, min=0.0, max=0.3, step=0.01,
+                                      description="zeta_bearing", style=style),
+        "damping_form": w.ToggleButtons(value=base.damping_form, options=["equivalent-mass", "as-printed"],
+                                        description="C_m form", style=style),
+    }
+    table = w.HTML(layout=w.Layout(min_width="300px"))
+
+    def draw(p: GearParameters) -> Figure:
+        table.value = "<b>Modes of the mean system</b><pre>" + modal_table(modal_analysis(p)) + "</pre>"
+        return frequency_response_figure(p, quantity, rotations=False, legend=False, figsize=(7.0, 3.6))
+
+    box = parameter_widget(controls, draw, base)
+    controls_row, status, out = box.children
+    return w.VBox([controls_row, status, w.HBox([out, table])])
