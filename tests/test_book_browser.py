@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import os
 import shutil
 import subprocess
@@ -235,3 +236,16 @@ def test_widgets_rendered(docname):
     assert not not_drawn, f"{docname}: {len(not_drawn)} of {len(dom_views)} widgets not drawn offline"
     failed = [e.get_text()[:80] for e in dom.select(".jupyter-widgets .widget-error, .jupyter-widgets-error-widget")]
     assert not failed, f"{docname}: widgets failed to render: {failed}"
+    # The default figure saved in each Output widget must be drawn inside the widget area.
+    state = json.loads(source.find("script", type="application/vnd.jupyter.widget-state+json").string)
+    n_saved = sum(
+        1
+        for model in state.get("state", {}).values()
+        if model.get("model_name") == "OutputModel"
+        for out in model.get("state", {}).get("outputs", [])
+        if any(k.startswith("image/") for k in out.get("data", {}))
+    )
+    n_drawn = len(dom.select(".widget-output img, .jupyter-widgets-output-area img"))
+    assert n_drawn >= n_saved, (
+        f"{docname}: {n_saved} figures saved in widget outputs, {n_drawn} drawn in the page"
+    )
