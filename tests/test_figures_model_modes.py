@@ -125,4 +125,4 @@ def test_modes_widget_redraws(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_frequency_response_figure_single_panel(params: GearParameters) -> None:
     fig = frequency_response_figure(params, "acceleration", rotations=False, legend=False)
     (ax,) = fig.axes
-    assert ax.get_legend() is None and "s$^2$" in ax.get_ylabel() and "Hz" in ax.get_xlabel()
+    assert ax.get_legend() is None and "s²" in ax.get_ylabel() and "Hz" in ax.get_xlabel()

@@ -40,7 +40,7 @@ _DOF_COLORS = {
 _UNITS = {  # (translation unit, rotation unit) per N of mesh force
     "displacement": ("m/N", "rad/N"),
     "velocity": ("m/(s N)", "rad/(s N)"),
-    "acceleration": ("m/(s$^2$ N)", "rad/(s$^2$ N)"),
+    "acceleration": ("m/(s² N)", "rad/(s² N)"),
 }
 
 
