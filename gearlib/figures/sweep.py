@@ -70,8 +70,9 @@ def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", 
     """Periodic orbit against a time integration started from static equilibrium.
 
     Left: the run's last mesh period (markers) on the periodic orbit (line). Right: the largest
-    deviation of each period of the run from the orbit, with the Floquet prediction ``C rho^n``
-    (rho the spectral radius) through the run's last periods.
+    deviation of each period of the run from the orbit, relative to each DOF's peak (largest over the
+    six DOFs, and for ``dof``), with the Floquet prediction ``C rho^n`` (rho the spectral radius)
+    through the middle of the run.
 
     The run must use the same samples per period as ``ss`` and end on a whole mesh period.
     """
@@ -83,9 +84,11 @@ def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", 
     n_periods = (run.t.size - 1) // per
     if n_periods < 2 or not np.isclose(run.t[-1] / T, round(run.t[-1] / T), atol=1e-6):
         raise ValueError("run: t_end must be a whole number (>= 2) of mesh periods")
-    a_run = run.acceleration[i, -1 - n_periods * per:-1].reshape(n_periods, per)
-    dev = np.abs(a_run - ss.acceleration[i][None, :]).max(axis=1)
-    scale = np.abs(ss.acceleration[i]).max()
+    a_all = run.acceleration[:, -1 - n_periods * per:-1].reshape(6, n_periods, per)
+    a_run = a_all[i]
+    peak = np.maximum(np.abs(ss.acceleration).max(axis=1), 1e-300)
+    dev = np.abs(a_all - ss.acceleration[:, None, :]).max(axis=2) / peak[:, None]  # (6, n_periods)
+    dev_all = dev.max(axis=0)
 
     if fig is None:
         fig, (ax1, ax2) = new_figure(1, 2, figsize=(9.0, 3.4))
@@ -97,12 +100,16 @@ def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", 
     ax1.set_ylabel("acceleration " + DOF_LABELS[dof])
     ax1.legend(loc="best", fontsize=8)
     n = np.arange(1, n_periods + 1)
-    ax2.semilogy(n, dev / scale, ".", color="k", ms=4, label="time integration - periodic orbit")
+    ax2.semilogy(n, dev_all, ".", color="k", ms=4, label="largest over the six DOFs")
+    ax2.semilogy(n, dev[i], "-", color=COLORS["with"], lw=0.9, alpha=0.7, label=DOF_LABELS[dof].split(" (")[0])
     rho = ss.spectral_radius
-    ref = (dev[n_periods // 4] / scale) * rho ** (n - n[n_periods // 4])
-    ax2.semilogy(n, ref, "--", color=COLORS["mode"], lw=1.2, label=rf"$\propto |\lambda|_{{max}}^n$, $|\lambda|_{{max}}$ = {rho:.3f}")
+    j = n_periods // 2
+    ref = dev_all[j] * rho ** (n - n[j])
+    ax2.semilogy(n, ref, "--", color=COLORS["mode"], lw=1.2,
+                 label=rf"$\propto |\lambda|_{{max}}^n$, $|\lambda|_{{max}}$ = {rho:.3f}")
+    ax2.set_ylim(max(0.3 * float(dev_all.min()), 1e-16), 2.0 * float(dev_all.max()))
     ax2.set_xlabel("mesh period $n$ of the run (-)")
-    ax2.set_ylabel("max deviation / max $|a|$ (-)")
+    ax2.set_ylabel("max deviation / peak $|a|$ (-)")
     ax2.legend(loc="best", fontsize=8)
     return fig
 
