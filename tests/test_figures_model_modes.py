@@ -126,3 +126,9 @@ def test_frequency_response_figure_single_panel(params: GearParameters) -> None:
     fig = frequency_response_figure(params, "acceleration", rotations=False, legend=False)
     (ax,) = fig.axes
     assert ax.get_legend() is None and "s²" in ax.get_ylabel() and "Hz" in ax.get_xlabel()
+
+
+def test_frequency_response_figure_into_given_figure(params: GearParameters) -> None:
+    fig = plt.figure(figsize=(6.0, 4.0))
+    assert frequency_response_figure(params, "displacement", fig=fig, rotations=False) is fig
+    assert len(fig.axes) == 1 and "m/N" in fig.axes[0].get_ylabel()
