@@ -188,9 +188,12 @@ def paper_vs_ours_figure(rows: Sequence[ScoreRow], *, ax: Axes | None = None) ->
             if sel:
                 ax.plot([r.paper for r in sel], [r.ours for r in sel], marker, color=color, ms=7, mec="k", mew=0.6,
                         label=f"{verdict_name}, {'with' if with_friction else 'without'} friction")
-    for r in amp:
-        left = "with friction" not in r.quantity  # without-friction labels to the left, the others right
-        ax.annotate(_short(r.quantity), (r.paper, r.ours), textcoords="offset points", xytext=(-6 if left else 6, 3),
+    for n, r in enumerate(amp):
+        # Without-friction labels to the left (unless at the left edge), the others to the right; labels of
+        # neighbouring points alternate above and below.
+        left = "with friction" not in r.quantity and math.log10(r.paper / lo) > 0.8
+        dy = 3 if n % 2 == 0 else -9
+        ax.annotate(_short(r.quantity), (r.paper, r.ours), textcoords="offset points", xytext=(-6 if left else 6, dy),
                     ha="right" if left else "left", fontsize=7)
     ax.set_xscale("log")
     ax.set_yscale("log")
