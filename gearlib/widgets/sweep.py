@@ -22,9 +22,16 @@ from ._base import parameter_widget
 __all__ = ["sweep_widget"]
 
 
+def _light_figure() -> Figure:
+    """Two stacked panels with fixed margins: the constrained layout engine would cost a large part of a redraw."""
+    fig = Figure(figsize=(8.0, 5.6))
+    fig.subplots_adjust(left=0.12, right=0.98, bottom=0.09, top=0.94, hspace=0.08)
+    return fig
+
+
 def sweep_widget(
     base: GearParameters | None = None,
-    n_speeds: int = 120,
+    n_speeds: int = 80,
     speed_range: tuple[float, float] = (200.0, 3000.0),
     orders: int = 3,
 ) -> w.VBox:
@@ -51,7 +58,7 @@ def sweep_widget(
         a, b = rng.value
         speeds = np.linspace(a, b, n_speeds) if b > a else np.array([a])
         sweep = speed_sweep(p, speeds, orders=orders)
-        return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm)
+        return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm, fig=_light_figure())
 
     box = parameter_widget({"mu0": mu0}, draw, base)
     controls, status, out = box.children
