@@ -15,6 +15,7 @@ shows that message in place of the figure.
 
 from __future__ import annotations
 
+from html import escape
 from typing import Callable
 
 import ipywidgets as w
@@ -65,7 +66,7 @@ def _steady_pair_widget(
         try:
             pair = (periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p))
         except ParametricInstabilityError as exc:
-            message.value = f"<b>No steady state:</b> {exc}."
+            message.value = f"<b>No steady state:</b> {escape(str(exc))}."
             return message_figure(f"No steady state for these parameters:\n{exc}.")
         message.value = ""
         return draw_pair(*pair)
