@@ -5,6 +5,10 @@
 #   make test   - the same set-up, then every test: pytest on tests/, nbval over book/*.ipynb, the
 #                 strict book build and the headless-browser check of every page, offline
 SHELL := /bin/bash
+# gearlib works on 12 x 12 matrices: a multi-threaded BLAS only adds thread start-up cost and, with
+# several processes on two cores, slows the solvers 5-15 times. Exported to every kernel started here.
+export OPENBLAS_NUM_THREADS := 1
+export OMP_NUM_THREADS := 1
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -73,6 +77,10 @@ placeholders: $(STAMP)
 
 scorecard: $(STAMP)
 	$(PY) -m gearlib scorecard
+
+# Speed of the periodic solver against time integration (a plain script; results in benchmarks/README.md).
+bench: $(STAMP)
+	$(PY) benchmarks/bench_steady_state.py
 
 lab: $(STAMP)
 	$(PIP) install --quiet -c requirements/lock.txt -e ".[lab]"

@@ -135,15 +135,10 @@ def _propagators(
 ) -> tuple[NDArray[np.float64], list[NDArray[np.float64]]]:
     """Hop propagators of every segment, in a similarity-scaled state (scale returned).
 
-    Scaling: positions in units of the static mesh deflection, rates in units of it times the
-    angular frequency of the torsional mesh mode, so that the matrix exponentials see well-balanced
-    entries at any speed.
+    The similarity scaling (:meth:`GearSystem.state_scale`) gives the matrix exponentials
+    well-balanced entries at any speed.
     """
-    p, g = sys_.params, sys_.geometry
-    k_mean = g.contact_ratio * p.k_pair
-    L = p.T_g / g.r_bg / k_mean
-    W = math.sqrt(k_mean / g.equivalent_mass)
-    scale = np.array([L] * 5 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)
+    scale = sys_.state_scale(reduced=True)
     S, Sinv = np.diag(scale), np.diag(1.0 / scale)
     props = [
         _hop_propagators(Sinv @ sm.A_start @ S, Sinv @ sm.A_rate @ S, sm.b / scale, sm.segment.t_start, pts)

@@ -71,15 +71,6 @@ class TimeResponse:
         return slice(len(self.t) - 1 - n, len(self.t) - 1)
 
 
-def _state_scale(sys_: GearSystem) -> NDArray[np.float64]:
-    """Typical size of each full-state component, for absolute tolerances."""
-    p, g = sys_.params, sys_.geometry
-    L = p.T_g / g.r_bg / (g.contact_ratio * p.k_pair)  # static mesh deflection, m
-    W = 2.0 * math.pi * g.gmf_hz
-    pos = np.array([L / g.r_bp, L / g.r_bg, L, L, L, L])
-    return np.concatenate((pos, pos * W))
-
-
 def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float64]:
     """Equilibrium state of the mean system (K_m = eps k_pair, no friction).
 
@@ -182,7 +173,7 @@ def simulate(
     z = static_equilibrium(p) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
     if z.shape != (12,) or not np.all(np.isfinite(z)):
         raise ValueError("initial_state must be 12 finite numbers (phi_p, phi_g, y_p, y_g, x_p, x_g, rates)")
-    scale = _state_scale(sys_)
+    scale = sys_.state_scale(reduced=False)
     atol = rtol * scale
     dt = T / samples_per_period
     n_samples = int(math.floor(t_end / dt + 1e-9)) + 1

@@ -129,6 +129,19 @@ class GearSystem:
     def mesh_period(self) -> float:
         return self.geometry.mesh_period
 
+    def state_scale(self, reduced: bool = True) -> NDArray[np.float64]:
+        """Typical size of each state component (for tolerances and for balancing matrices).
+
+        Positions: the static mesh deflection L = (T_g / r_bg) / (eps k_pair), angles L / r_b; rates:
+        those times the angular frequency sqrt(eps k_pair / m_e) of the torsional mesh mode.
+        """
+        p, g = self.params, self.geometry
+        k_mean = mean_mesh_stiffness(p)
+        L = p.T_g / g.r_bg / k_mean
+        W = math.sqrt(k_mean / g.equivalent_mass)
+        angles = [L] if reduced else [L / g.r_bp, L / g.r_bg]
+        return np.array(angles + [L] * 4 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)
+
     def coefficients(self, t: ArrayLike) -> tuple[NDArray[np.float64], ...]:
         """Time-varying coefficients (K_m, C_m, mu, a_p, a_g) at time ``t`` (s)."""
         k = mesh_stiffness(t, self.params).astype(float)

@@ -13,7 +13,8 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from gearlib import GearParameters  # noqa: E402
-from gearlib.figures.model import friction_power_figure, six_dof_schematic  # noqa: E402
+from gearlib.figures.friction import friction_power_figure  # noqa: E402
+from gearlib.figures.model import six_dof_schematic  # noqa: E402
 from gearlib.figures.modes import (  # noqa: E402
     frequency_response_figure,
     modal_table,
@@ -41,13 +42,13 @@ def test_schematic_draws_all_coordinates(params: GearParameters) -> None:
 
 
 def test_friction_power_figure_both_signs(params: GearParameters) -> None:
-    fig = friction_power_figure(params, params.T_g / 0.0305)
+    fig = friction_power_figure(params, mesh_force=params.T_g / 0.0305)
     lines = fig.axes[0].get_lines()
     dissipative, printed = lines[0].get_ydata(), lines[1].get_ydata()
     assert dissipative.max() <= 1e-9 and printed.max() > 0.0
     assert fig.axes[0].get_ylabel().endswith("(W)")
     with pytest.raises(ValueError, match="mesh_force"):
-        friction_power_figure(params, -1.0)
+        friction_power_figure(params, mesh_force=-1.0)
 
 
 def test_modal_table_rows(params: GearParameters) -> None:

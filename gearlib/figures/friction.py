@@ -7,6 +7,8 @@ curves are the paper's Figs. 3a and 3b.
 
 from __future__ import annotations
 
+import math
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
@@ -197,7 +199,12 @@ def friction_force_torque_figure(
 def friction_power_figure(
     p: GearParameters, n_periods: float = 1.0, mesh_force: float | None = None, ax: Axes | None = None
 ) -> Figure:
-    """Friction power on the nominal motion, W, for the derived sign of T_fg and for Eq. (14) as printed."""
+    """Friction power on the nominal motion, W, for the derived sign of T_fg and for Eq. (14) as printed.
+
+    ``mesh_force`` is a constant mesh force N, N (default: the static load T_g / r_bg).
+    """
+    if mesh_force is not None and not (math.isfinite(mesh_force) and mesh_force > 0):
+        raise ValueError(f"mesh_force={mesh_force!r} must be a positive force in N")
     N = reference_mesh_load(p) if mesh_force is None else float(mesh_force)
     t, T = _time(p, n_periods)
     fig, ax = new_axes(ax, figsize=(7.0, 3.4))

@@ -18,12 +18,11 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon, Rectangle
 from numpy.typing import ArrayLike
 
-from ..friction import friction_power
 from ..geometry import gear_geometry
 from ..parameters import GearParameters
-from ._style import COLORS, LABELS, new_axes
+from ._style import COLORS, new_axes
 
-__all__ = ["six_dof_schematic", "friction_power_figure"]
+__all__ = ["six_dof_schematic"]
 
 _INK = "#222222"
 
@@ -194,31 +193,4 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
     ax.set_ylim(O_p[1] - rp - reach - 0.25, O_g[1] + rg + reach + 0.25)
     ax.set_axis_off()
     ax.set_title("The 6-DOF spur-gear model (after Fig. 4 of Hamad et al. 2021)", fontsize=11)
-    return fig
-
-
-def friction_power_figure(p: GearParameters, mesh_force: float, *, n_periods: float = 2.0,
-                          n_points: int = 1201, ax: Axes | None = None) -> Figure:
-    """Friction power on the nominal motion for the derived and the printed (Eq. 14) torque sign.
-
-    ``mesh_force`` is a constant mesh force N (e.g. the static load T_g / r_bg), N. The power is the one
-    :func:`gearlib.friction.friction_power` computes, in W, over ``n_periods`` mesh periods.
-    """
-    if not (math.isfinite(mesh_force) and mesh_force > 0):
-        raise ValueError(f"mesh_force={mesh_force!r} must be a positive force in N")
-    if not (math.isfinite(n_periods) and n_periods > 0):
-        raise ValueError(f"n_periods={n_periods!r} must be positive")
-    g = gear_geometry(p)
-    t = np.linspace(0.0, n_periods * g.mesh_period, n_points)
-    fig, ax = new_axes(ax)
-    for sign, col, ls in (("dissipative", COLORS["without"], "-"), ("as-printed", COLORS["with"], "--")):
-        pw = friction_power(t, mesh_force, p.replace(friction_torque_sign=sign))
-        label = "derived sign (dissipative)" if sign == "dissipative" else "sign as printed in Eq. (14)"
-        ax.plot(t / g.mesh_period, pw, color=col, ls=ls, lw=1.6, label=label)
-    ax.axhline(0.0, color=_INK, lw=0.6)
-    ax.set_xlabel(LABELS["t_T"])
-    ax.set_ylabel("friction power $P_f$ (W)")
-    ax.set_title(f"Friction power on the nominal motion, N = {mesh_force:.0f} N")
-    ax.legend(loc="best", fontsize=9)
-    ax.grid(alpha=0.3)
     return fig
