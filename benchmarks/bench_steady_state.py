@@ -72,7 +72,11 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--t-end", type=float, default=0.5)
+    ap.add_argument("--widget-only", action="store_true", help="only the widget-update timing")
     args = ap.parse_args()
+    if args.widget_only:
+        widget_timing()
+        return
     print(f"# {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
           f"numpy {np.__version__}; t_end = {args.t_end} s, repeats = {args.repeats}")
     rows = []
@@ -111,22 +115,31 @@ def main() -> None:
     print(f"\n500-speed sweep (200-3000 rpm, with friction): {t_sweep:.2f} s "
           f"({1e3 * t_sweep / speeds.size:.1f} ms per speed; {int((~sw.stable).sum())} unstable speeds)")
 
-    try:
-        from gearlib.widgets.response import time_response_widget
-    except ImportError:  # pragma: no cover - the widget module is part of the book
-        return
+    widget_timing()
+
+
+def widget_timing() -> None:
+    """Compute + redraw of the time-response widget, with the PNG rendering Jupyter's inline backend
+    does for every displayed figure (outside a kernel ``display`` would only print the repr)."""
     import matplotlib
 
     matplotlib.use("Agg")
+    from IPython.core.pylabtools import print_figure
+
+    import gearlib.widgets._base as base
+    from gearlib.widgets.response import time_response_widget
+
+    base.display = lambda fig: print_figure(fig, fmt="png", bbox_inches="tight")  # what inline does
     box = time_response_widget()
     slider = box.children[0].children[0]
     assert slider.description == "μ0", slider.description
     times = []
-    for v in (0.05, 0.15, 0.1, 0.2, 0.12):
+    for v in (0.05, 0.15, 0.1, 0.2, 0.12, 0.08, 0.18):
         t0 = time.perf_counter()
         slider.value = v
         times.append(time.perf_counter() - t0)
-    print(f"time-response widget update (compute + redraw), median of 5: {1e3 * statistics.median(times):.0f} ms")
+    print(f"time-response widget update (two steady states + figure + PNG), median of {len(times)}: "
+          f"{1e3 * statistics.median(times):.0f} ms")
 
 
 if __name__ == "__main__":
