@@ -19,6 +19,8 @@ from gearlib.figures.friction import (
 from gearlib.figures.geometry import geometry_table, meshing_schematic, parameter_table
 from gearlib.figures.stiffness import mesh_stiffness_figure
 from gearlib.widgets import _base
+
+from .figure_checks import assert_labelled
 from gearlib.widgets.friction import friction_widget
 from gearlib.widgets.stiffness import stiffness_widget
 
@@ -34,15 +36,6 @@ EDGE = NEAR_TWO.replace(mu0=0.0, friction_torque_sign="as-printed")
 def _close_figures():
     yield
     plt.close("all")
-
-
-def assert_labelled(fig: Figure) -> None:
-    assert isinstance(fig, Figure)
-    axes = [a for a in fig.axes if a.get_visible() and a.has_data()]
-    assert axes, "figure has no axes with data"
-    for ax in axes:
-        assert ax.get_ylabel(), f"unlabelled y axis in {ax}"
-    assert any(ax.get_xlabel() for ax in axes), "no labelled x axis"
 
 
 def test_edge_inputs_are_edges():

@@ -19,6 +19,8 @@ from gearlib.periodic import periodic_steady_state
 from gearlib.simulation import simulate
 from gearlib.sweep import StabilityMap, resonance_speeds, speed_sweep, stability_map
 from gearlib.widgets import _base
+
+from .figure_checks import assert_labelled
 from gearlib.widgets.sweep import sweep_widget
 
 DEFAULT = GearParameters()
@@ -40,15 +42,6 @@ def steady():
 @pytest.fixture(scope="module")
 def sweep():
     return speed_sweep(DEFAULT, np.linspace(300.0, 3000.0, 12))
-
-
-def assert_labelled(fig: Figure) -> None:
-    assert isinstance(fig, Figure)
-    axes = [a for a in fig.axes if a.get_visible() and a.has_data()]
-    assert axes, "figure has no axes with data"
-    for ax in axes:
-        assert ax.get_ylabel(), f"unlabelled y axis in {ax}"
-    assert any(ax.get_xlabel() for ax in axes), "no labelled x axis"
 
 
 # --- Periodic orbit against the time integration ---------------------------------------------------

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Union
+from typing import Any, Union
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -134,6 +134,16 @@ def _peak(result: Result, dof: str, n_periods: int) -> float:
     return float(np.max(np.abs(_steady_series(result, dof, n_periods)[1])))
 
 
+def _panel_grid(fig: Figure | None, n_rows: int, overlay: bool) -> tuple[Figure, NDArray[Any]]:
+    """One row per DOF; two columns (without, with friction) or one with both overlaid."""
+    ncols = 1 if overlay else 2
+    if fig is None:
+        fig, axes = new_figure(n_rows, ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * n_rows + 0.4),
+                               sharex=True, sharey="row", squeeze=False)
+        return fig, axes
+    return fig, np.array(fig.subplots(n_rows, ncols, sharex=True, sharey="row", squeeze=False))
+
+
 def time_response_figure(
     without: Result,
     with_: Result,
@@ -154,12 +164,7 @@ def time_response_figure(
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
-    ncols = 1 if overlay else 2
-    if fig is None:
-        fig, axes = new_figure(len(dofs), ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * len(dofs) + 0.4),
-                               sharex=True, sharey="row", squeeze=False)
-    else:
-        axes = np.array(fig.subplots(len(dofs), ncols, sharex=True, sharey="row", squeeze=False))
+    fig, axes = _panel_grid(fig, len(dofs), overlay)
     for row, dof in enumerate(dofs):
         summary = []
         for col, res in enumerate(cases):
@@ -310,12 +315,7 @@ def spectrum_figure(
     f_max = (orders + 0.5) * gmf if f_max_hz is None else float(f_max_hz)
     if not (math.isfinite(f_max) and f_max > 0):
         raise ValueError(f"f_max_hz={f_max_hz!r} is out of range: valid range is (0, inf) Hz")
-    ncols = 1 if overlay else 2
-    if fig is None:
-        fig, axes = new_figure(len(dofs), ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * len(dofs) + 0.4),
-                               sharex=True, sharey="row", squeeze=False)
-    else:
-        axes = np.array(fig.subplots(len(dofs), ncols, sharex=True, sharey="row", squeeze=False))
+    fig, axes = _panel_grid(fig, len(dofs), overlay)
     for col, res in enumerate(cases):
         case = _case(res)
         shift = (col - 0.5) * 0.12 * gmf if overlay else 0.0
