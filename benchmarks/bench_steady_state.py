@@ -119,17 +119,13 @@ def main() -> None:
 
 
 def widget_timing() -> None:
-    """Compute + redraw of the time-response widget, with the PNG rendering Jupyter's inline backend
-    does for every displayed figure (outside a kernel ``display`` would only print the repr)."""
+    """Compute + redraw of the time-response widget: two steady states, the figure and its PNG
+    (gearlib.widgets._base.show_figure renders the PNG itself, so this is the whole update)."""
     import matplotlib
 
     matplotlib.use("Agg")
-    from IPython.core.pylabtools import print_figure
-
-    import gearlib.widgets._base as base
     from gearlib.widgets.response import time_response_widget
 
-    base.display = lambda fig: print_figure(fig, fmt="png", bbox_inches="tight")  # what inline does
     box = time_response_widget()
     slider = box.children[0].children[0]
     assert slider.description == "μ0", slider.description

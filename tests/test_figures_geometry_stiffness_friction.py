@@ -113,7 +113,7 @@ def test_reference_load_is_static_load():
 def shown(monkeypatch):
     """Capture what the widgets display: outside a kernel an Output widget records nothing itself.
 
-    ``with out: display(fig)`` is replaced by appending a display_data entry to ``out.outputs`` and
+    ``with out: show_figure(fig)`` is replaced by appending a display_data entry to ``out.outputs`` and
     recording the object, so a test sees exactly what a notebook would show.
     """
     stack: list[w.Output] = []
@@ -140,7 +140,7 @@ def shown(monkeypatch):
     monkeypatch.setattr(w.Output, "__enter__", enter)
     monkeypatch.setattr(w.Output, "__exit__", exit_)
     monkeypatch.setattr(w.Output, "clear_output", clear_output)
-    monkeypatch.setattr(_base, "display", display)
+    monkeypatch.setattr(_base, "show_figure", display)
     return objects
 
 

@@ -108,7 +108,7 @@ def test_modes_widget_redraws(monkeypatch: pytest.MonkeyPatch) -> None:
     import gearlib.widgets._base as base
 
     shown: list[Figure] = []
-    monkeypatch.setattr(base, "display", lambda fig: shown.append(fig))
+    monkeypatch.setattr(base, "show_figure", lambda fig: shown.append(fig))
     box = modes_widget()
     assert isinstance(box, w.VBox)
     controls = box.children[0].children

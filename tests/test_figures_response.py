@@ -150,7 +150,7 @@ def test_message_figure():
 def shown(monkeypatch):
     """Record what the widgets display (outside a kernel an Output widget captures nothing)."""
     objs = []
-    monkeypatch.setattr(widget_base, "display", objs.append)
+    monkeypatch.setattr(widget_base, "show_figure", objs.append)
     return objs
 
 

@@ -141,7 +141,7 @@ def test_variant_response_figure_and_edges():
 def shown(monkeypatch):
     """Record what the widget displays (outside a kernel an Output widget captures nothing)."""
     objs = []
-    monkeypatch.setattr(widget_variants, "display", objs.append)
+    monkeypatch.setattr(widget_variants, "show_figure", objs.append)
     return objs
 
 

@@ -134,7 +134,7 @@ def shown(monkeypatch):
     """Record what the widget displays (outside a kernel an Output widget records nothing itself)."""
     objects: list[object] = []
     monkeypatch.setattr(w.Output, "clear_output", lambda self, *a, **k: None)
-    monkeypatch.setattr(_base, "display", objects.append)
+    monkeypatch.setattr(_base, "show_figure", objects.append)
     return objects
 
 

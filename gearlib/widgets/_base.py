@@ -2,14 +2,27 @@
 
 from __future__ import annotations
 
+import io
 from typing import Any, Callable
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
-from IPython.display import display
+from IPython.display import Image, display
 from matplotlib.figure import Figure
 
 from ..parameters import GearParameters
+
+
+def show_figure(fig: Figure) -> None:
+    """Display ``fig`` as one PNG (call inside the output area's ``with`` block).
+
+    Rendered with ``savefig``, a single Agg draw: Jupyter's inline backend would add a tight
+    bounding-box pass, a second draw that costs about as much again on every slider move. The
+    widgets' figures have fixed margins or a layout engine, so nothing is cut off.
+    """
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    display(Image(data=buf.getvalue(), format="png"))
 
 
 def parameter_widget(
@@ -36,7 +49,7 @@ def parameter_widget(
         fig = draw(p)
         with out:
             out.clear_output(wait=True)
-            display(fig)
+            show_figure(fig)
         plt.close(fig)
 
     for c in controls.values():

@@ -17,7 +17,6 @@ from typing import Any
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
-from IPython.display import display
 from matplotlib.figure import Figure
 
 from ..figures.response import message_figure
@@ -25,6 +24,7 @@ from ..figures.scorecard import variant_response_figure
 from ..parameters import GearParameters
 from ..periodic import ParametricInstabilityError, periodic_steady_state
 from ..variants import VARIANTS
+from ._base import show_figure
 
 __all__ = ["linear_variants", "variant_widget"]
 
@@ -85,7 +85,7 @@ def variant_widget(base: GearParameters | None = None) -> w.VBox:
             status.value = ""
         with out:
             out.clear_output(wait=True)
-            display(fig)
+            show_figure(fig)
         plt.close(fig)
 
     for c in (dropdown, slider):
