@@ -191,8 +191,10 @@ def time_response_figure(
                 if row == 0:
                     ax.set_title(_case_title(res))
         if overlay:
+            # An explicit y turns off Matplotlib's automatic title placement, which costs a
+            # tight-bbox pass over the axes on every draw (a third of a widget update).
             axes[row, 0].set_title(f"{_DOF_SHORT.get(dof, dof)} peak: " + ", ".join(summary) + " friction",
-                                   fontsize="medium")
+                                   fontsize="medium", y=1.0)
         axes[row, 0].set_ylabel(_dof_label(dof, plain=overlay))
     if overlay:
         handles, labels = axes[0, 0].get_legend_handles_labels()
@@ -346,7 +348,7 @@ def spectrum_figure(
     for ax in axes[:, 0]:
         ax.set_ylim(bottom=0.0)  # after all lines are drawn: the shared top keeps the row's largest line
     if overlay:
-        axes[0, 0].set_title("Steady-state spectra without and with friction")
+        axes[0, 0].set_title("Steady-state spectra without and with friction", y=1.0)  # no auto placement
     axes[0, 0].set_xlim(0.0, f_max)
     return fig
 
