@@ -134,14 +134,21 @@ def _peak(result: Result, dof: str, n_periods: int) -> float:
     return float(np.max(np.abs(_steady_series(result, dof, n_periods)[1])))
 
 
-def _panel_grid(fig: Figure | None, n_rows: int, overlay: bool) -> tuple[Figure, NDArray[Any]]:
-    """One row per DOF; two columns (without, with friction) or one with both overlaid."""
-    ncols = 1 if overlay else 2
+def _panel_grid(
+    fig: Figure | None, n_rows: int, ncols: int, *, width: float, row_height: float, **share: Any
+) -> tuple[Figure, NDArray[Any]]:
+    """A grid of axes, one row per DOF: a fresh figure, or subplots of the given one."""
     if fig is None:
-        fig, axes = new_figure(n_rows, ncols, figsize=(9.0 if ncols == 2 else 8.0, 2.5 * n_rows + 0.4),
-                               sharex=True, sharey="row", squeeze=False)
+        fig, axes = new_figure(n_rows, ncols, figsize=(width, row_height * n_rows + 0.4), squeeze=False, **share)
         return fig, axes
-    return fig, np.array(fig.subplots(n_rows, ncols, sharex=True, sharey="row", squeeze=False))
+    return fig, np.array(fig.subplots(n_rows, ncols, squeeze=False, **share))
+
+
+def _case_grid(fig: Figure | None, n_rows: int, overlay: bool) -> tuple[Figure, NDArray[Any]]:
+    """Two columns (without, with friction), or one with both cases overlaid."""
+    ncols = 1 if overlay else 2
+    return _panel_grid(fig, n_rows, ncols, width=9.0 if ncols == 2 else 8.0, row_height=2.5,
+                       sharex=True, sharey="row")
 
 
 def time_response_figure(
@@ -164,7 +171,7 @@ def time_response_figure(
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
-    fig, axes = _panel_grid(fig, len(dofs), overlay)
+    fig, axes = _case_grid(fig, len(dofs), overlay)
     for row, dof in enumerate(dofs):
         summary = []
         for col, res in enumerate(cases):
@@ -223,10 +230,7 @@ def transient_figure(
     if steady is not None and not isinstance(steady, SteadyState):
         raise ValueError(f"steady must be a SteadyState or None, got {type(steady).__name__}")
     dofs = _check_dofs(dofs)
-    if fig is None:
-        fig, axes = new_figure(len(dofs), 1, figsize=(9.0, 2.3 * len(dofs) + 0.4), sharex=True, squeeze=False)
-    else:
-        axes = np.array(fig.subplots(len(dofs), 1, sharex=True, squeeze=False))
+    fig, axes = _panel_grid(fig, len(dofs), 1, width=9.0, row_height=2.3, sharex=True)
     for row, dof in enumerate(dofs):
         ax = axes[row, 0]
         ax.plot(run.t * MS, run.acceleration[DOF_NAMES.index(dof)], color=COLORS[_case(run)], lw=0.8,
@@ -264,10 +268,7 @@ def periodic_check_figure(
     t_run = run.t[sl.start:sl.stop + 1]
     k0 = math.floor(t_run[0] / T + 1e-9)
     k1 = math.ceil(t_run[-1] / T - 1e-9)
-    if fig is None:
-        fig, axes = new_figure(len(dofs), 1, figsize=(9.0, 2.3 * len(dofs) + 0.4), sharex=True, squeeze=False)
-    else:
-        axes = np.array(fig.subplots(len(dofs), 1, sharex=True, squeeze=False))
+    fig, axes = _panel_grid(fig, len(dofs), 1, width=9.0, row_height=2.3, sharex=True)
     for row, dof in enumerate(dofs):
         ax = axes[row, 0]
         i = DOF_NAMES.index(dof)
@@ -317,7 +318,7 @@ def spectrum_figure(
     f_max = (orders + 0.5) * gmf if f_max_hz is None else float(f_max_hz)
     if not (math.isfinite(f_max) and f_max > 0):
         raise ValueError(f"f_max_hz={f_max_hz!r} is out of range: valid range is (0, inf) Hz")
-    fig, axes = _panel_grid(fig, len(dofs), overlay)
+    fig, axes = _case_grid(fig, len(dofs), overlay)
     for col, res in enumerate(cases):
         case = _case(res)
         shift = (col - 0.5) * 0.12 * gmf if overlay else 0.0
