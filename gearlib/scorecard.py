@@ -103,13 +103,13 @@ def verdict(
     return "not reproduced"
 
 
-def score_rows(p: GearParameters | None = None) -> list[ScoreRow]:
+def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None = None) -> list[ScoreRow]:
     """A row for every number the paper reports, computed from the model now (nothing stored)."""
     p = GearParameters() if p is None else p
     g = gear_geometry(p)
     modes = modal_analysis(p).frequencies_hz()
     eig = eigenvalue_list_hz(p)
-    resp = {"without_friction": _response(p.replace(mu0=0.0)), "with_friction": _response(p)}
+    resp = _responses(p) if responses is None else responses
     rows: list[ScoreRow] = []
 
     def add(q: str, paper: float, ours: float, reason: str, **kw: Any) -> None:
@@ -155,6 +155,11 @@ def score_rows(p: GearParameters | None = None) -> list[ScoreRow]:
     return rows
 
 
+def _responses(p: GearParameters) -> dict[str, Any]:
+    """Pinion Y/X steady-state peaks and harmonics without (mu0 = 0) and with friction."""
+    return {"without_friction": _response(p.replace(mu0=0.0)), "with_friction": _response(p)}
+
+
 def _response(p: GearParameters) -> dict[str, Any]:
     ss = periodic_steady_state(p)
     return {
@@ -173,6 +178,7 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
     p = GearParameters() if p is None else p
     g = gear_geometry(p)
     modal = modal_analysis(p)
+    responses = _responses(p)
     return {
         "parameters": asdict(p),
         "geometry": {
@@ -188,11 +194,8 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
             {"frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio, "dominant_dof": m.dominant_dof}
             for m in modal.modes
         ],
-        "response": {
-            "without_friction": _response(p.replace(mu0=0.0)),
-            "with_friction": _response(p),
-        },
+        "response": responses,
         "paper": PAPER,
-        "scorecard": [asdict(r) for r in score_rows(p)],
+        "scorecard": [asdict(r) for r in score_rows(p, responses)],
         "figures": FIGURES,
     }
