@@ -17,6 +17,8 @@ measured in the same run; peak memory is from tracemalloc. Usage::
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import platform
 import statistics
 import time
@@ -118,24 +120,53 @@ def main() -> None:
     widget_timing()
 
 
-def widget_timing() -> None:
-    """Compute + redraw of the time-response widget: two steady states, the figure and its PNG
-    (gearlib.widgets._base.show_figure renders the PNG itself, so this is the whole update)."""
+def widget_timing(repeats: int = 9) -> None:
+    """Compute + redraw of the widgets of chapters 7-8, each slider move timed end to end.
+
+    An update solves two steady states, updates the view's figure and renders its PNG
+    (gearlib.widgets._base.show_figure). The baseline, in the same run, builds a fresh figure on
+    every move (what the widgets did before the views). Outside a kernel ``display`` would print the
+    image's repr, so it is replaced by a no-op; the PNG is still rendered and encoded.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
-    from gearlib.widgets.response import time_response_widget
+    import gearlib.widgets._base as widget_base
+    from gearlib.figures.response_views import SpectrumView, TimeResponseView
+    from gearlib.widgets import response as widget_response
 
-    box = time_response_widget()
-    slider = box.children[0].children[0]
-    assert slider.description == "μ0", slider.description
-    times = []
-    for v in (0.05, 0.15, 0.1, 0.2, 0.12, 0.08, 0.18):
-        t0 = time.perf_counter()
-        slider.value = v
-        times.append(time.perf_counter() - t0)
-    print(f"time-response widget update (two steady states + figure + PNG), median of {len(times)}: "
-          f"{1e3 * statistics.median(times):.0f} ms")
+    widget_base.display = lambda *_: None
+    p = GearParameters()
+    mu0_values = [0.05, 0.15, 0.1, 0.2, 0.12, 0.08, 0.18, 0.03, 0.25][:repeats]
+
+    def slider_median(make_widget) -> float:
+        times = []
+        with contextlib.redirect_stdout(io.StringIO()):  # clear_output's terminal codes outside a kernel
+            slider = make_widget().children[0].children[0]
+            assert slider.description == "μ0", slider.description
+            for v in mu0_values:
+                t0 = time.perf_counter()
+                slider.value = v
+                times.append(time.perf_counter() - t0)
+        return statistics.median(times)
+
+    def compute() -> None:
+        periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
+
+    t_compute, _ = timed(compute, repeats)
+    rows = [
+        ("time response", lambda: widget_response.time_response_widget(),
+         lambda: widget_response._steady_pair_widget(lambda a, b: TimeResponseView().update(a, b), None)),
+        ("spectra", lambda: widget_response.spectra_widget(),
+         lambda: widget_response._steady_pair_widget(lambda a, b: SpectrumView().update(a, b), None)),
+    ]
+    print(f"\nwidget updates (mu0 slider, median of {len(mu0_values)}; the two steady states alone: "
+          f"{1e3 * t_compute:.1f} ms)")
+    print("| widget | view updated in place (ms) | figure rebuilt per move (ms) | ratio |")
+    print("|---|---|---|---|")
+    for name, view_widget, rebuild_widget in rows:
+        t_view, t_rebuild = slider_median(view_widget), slider_median(rebuild_widget)
+        print(f"| {name} | {1e3 * t_view:.0f} | {1e3 * t_rebuild:.0f} | {t_rebuild / t_view:.2f}x |")
 
 
 if __name__ == "__main__":

@@ -4,11 +4,14 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from matplotlib.colors import to_hex
 from matplotlib.figure import Figure
 
 import gearlib.widgets._base as widget_base
 import gearlib.widgets.response as widget_response
 from gearlib import GearParameters, gear_geometry
+from gearlib.equations import DOF_NAMES
+from gearlib.figures._style import COLORS
 from gearlib.figures.response import (
     harmonic_bars_figure,
     message_figure,
@@ -17,6 +20,7 @@ from gearlib.figures.response import (
     time_response_figure,
     transient_figure,
 )
+from gearlib.figures.response_views import SpectrumView, TimeResponseView
 from gearlib.periodic import periodic_steady_state
 from gearlib.simulation import simulate
 from gearlib.widgets.response import spectra_widget, time_response_widget
@@ -58,13 +62,12 @@ def _acc_unit(label):
     return "m/s$^2$" in label or "m/s²" in label
 
 
-@pytest.mark.parametrize("overlay", [False, True])
-def test_time_response_figure_from_steady_states(steady, overlay):
-    fig = time_response_figure(*steady, n_periods=3, overlay=overlay)
+def test_time_response_figure_from_steady_states(steady):
+    fig = time_response_figure(*steady, n_periods=3)
     assert isinstance(fig, Figure)
-    assert len(fig.axes) == (2 if overlay else 4)
+    assert len(fig.axes) == 4
     assert _ylabels(fig) and all(_acc_unit(lab) for lab in _ylabels(fig))
-    assert fig.axes[-1].get_xlabel() == ("time t (ms)" if overlay else "time $t$ (ms)")
+    assert fig.axes[-1].get_xlabel() == "time $t$ (ms)"
     # Three mesh periods of the 128-sample orbit plus the closing sample.
     assert fig.axes[0].lines[0].get_xydata().shape == (3 * 128 + 1, 2)
 
@@ -99,15 +102,14 @@ def test_transient_and_check_figures(runs, steady):
         periodic_check_figure(runs[1], steady[1], n_periods=100)
 
 
-@pytest.mark.parametrize("overlay", [False, True])
-def test_spectrum_figure(steady, runs, slow_steady, overlay):
-    fig = spectrum_figure(*steady, overlay=overlay)
-    assert len(fig.axes) == (2 if overlay else 4)
-    assert fig.axes[-1].get_xlabel() == ("frequency f (Hz)" if overlay else "frequency $f$ (Hz)")
+def test_spectrum_figure(steady, runs, slow_steady):
+    fig = spectrum_figure(*steady)
+    assert len(fig.axes) == 4
+    assert fig.axes[-1].get_xlabel() == "frequency $f$ (Hz)"
     assert all(_acc_unit(lab) for lab in _ylabels(fig))
-    fig = spectrum_figure(*runs, exact=steady, n_periods=8, overlay=overlay)
-    assert len(fig.axes) == (2 if overlay else 4)
-    fig = spectrum_figure(*slow_steady, orders=3, f_max_hz=500.0, overlay=overlay)
+    fig = spectrum_figure(*runs, exact=steady, n_periods=8)
+    assert len(fig.axes) == 4
+    fig = spectrum_figure(*slow_steady, orders=3, f_max_hz=500.0)
     assert fig.axes[0].get_xlim() == (0.0, 500.0)
 
 
@@ -145,6 +147,99 @@ def test_message_figure():
     assert fig.axes[0].texts[0].get_text() == "no steady state"
 
 
+# --- the widgets' views ------------------------------------------------------------------------------
+def _pixels(fig):
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+@pytest.fixture(scope="module")
+def other_steady():
+    """A pair far from the defaults (slow, mu0 = 0 on both sides) to move a view away and back."""
+    return periodic_steady_state(SLOW.replace(mu0=0.0)), periodic_steady_state(SLOW.replace(mu0=0.0))
+
+
+@pytest.mark.parametrize("view_class", [TimeResponseView, SpectrumView])
+def test_updated_view_shows_what_a_fresh_view_shows(view_class, steady, other_steady):
+    # Pixel for pixel: no data, colour, title, legend entry or limit of the earlier results survives.
+    view = view_class()
+    first = _pixels(view.update(*steady))
+    assert view.update(*other_steady) is view.fig
+    assert not np.array_equal(_pixels(view.fig), first)
+    np.testing.assert_array_equal(_pixels(view.update(*steady)), first)
+    np.testing.assert_array_equal(_pixels(view_class().update(*steady)), first)
+
+
+def test_time_response_view_draws_the_periodic_orbit(steady):
+    view = TimeResponseView(n_periods=2)
+    fig = view.update(*steady)
+    assert len(fig.axes) == 2 and fig.axes[-1].get_xlabel() == "time t (ms)"
+    assert all(_acc_unit(ax.get_ylabel()) for ax in fig.axes)
+    T_ms = 1e3 * gear_geometry(steady[0].params).mesh_period
+    for row, dof in enumerate(("y_p", "x_p")):
+        for col, res in enumerate(steady):
+            t, a = fig.axes[row].lines[col].get_data()
+            a_res = res.acceleration[DOF_NAMES.index(dof)]
+            n = res.t.size
+            assert t.size == 2 * n + 1 and t[-1] == pytest.approx(2 * T_ms)
+            np.testing.assert_array_equal(a[:n], a_res)
+            np.testing.assert_array_equal(a[n:2 * n], a_res)  # the second period repeats the first
+        assert [to_hex(ln.get_color()) for ln in fig.axes[row].lines[:2]] == [COLORS["without"], COLORS["with"]]
+        title = fig.axes[row].get_title()
+        assert f"{steady[0].peak_of(dof):.0f}" in title and f"{steady[1].peak_of(dof):.0f}" in title
+    # Every curve and every paper line fits inside its panel.
+    for ax in fig.axes:
+        lo, hi = ax.get_ylim()
+        assert all(lo <= np.min(ln.get_ydata()) and np.max(ln.get_ydata()) <= hi for ln in ax.lines if ln.get_visible())
+
+
+def test_time_response_view_paper_lines(steady):
+    fig = TimeResponseView().update(*steady)
+    bands = [ln for ln in fig.axes[0].lines[2:] if ln.get_visible()]
+    # Y: the paper's 819 without friction (dashed) and its "more than twice", 1638, with friction (dotted).
+    assert sorted(ln.get_ydata()[0] for ln in bands) == [-1638.0, -819.0, 819.0, 1638.0]
+    assert sorted(ln.get_linestyle() for ln in bands) == ["--", "--", ":", ":"]
+    # X without friction: the paper reports zero, so no line; with friction its 490.
+    assert sorted(ln.get_ydata()[0] for ln in fig.axes[1].lines[2:] if ln.get_visible()) == [-490.0, 490.0]
+    assert not any(ln.get_visible() for ln in TimeResponseView(paper=False).update(*steady).axes[0].lines[2:])
+    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert legend == ["without friction (μ₀ = 0)", "with friction (μ₀ = 0.1)", "paper's amplitude"]
+
+
+def test_spectrum_view_lines_are_the_harmonics(steady, other_steady):
+    view = SpectrumView(orders=4)
+    fig = view.update(*steady)
+    gmf = gear_geometry(steady[0].params).gmf_hz
+    for row, dof in enumerate(("y_p", "x_p")):
+        ax = fig.axes[row]
+        tops = []
+        for col, res in enumerate(steady):
+            segs = ax.collections[col].get_segments()
+            np.testing.assert_allclose([s[0, 0] for s in segs], gmf * (np.arange(1, 5) + (col - 0.5) * 0.12))
+            np.testing.assert_array_equal([s[1, 1] for s in segs], res.harmonic_amplitudes(dof, 4))
+            assert to_hex(ax.collections[col].get_color()[0]) == COLORS["with" if col else "without"]
+            tops.append(res.harmonic_amplitudes(dof, 4).max())
+        assert ax.get_ylim() == pytest.approx((0.0, 1.05 * max(tops)))
+    assert fig.axes[0].get_xlim() == pytest.approx((0.0, 4.5 * gmf))
+    # No friction on either side: the X lines are all zero and the panel keeps a unit scale.
+    fig = view.update(*other_steady)
+    assert all(s[1, 1] == 0.0 for c in fig.axes[1].collections for s in c.get_segments())
+    assert fig.axes[1].get_ylim() == (0.0, 1.0)
+
+
+def test_views_reject_bad_input(steady, runs):
+    with pytest.raises(ValueError, match="n_periods"):
+        TimeResponseView(n_periods=0)
+    with pytest.raises(ValueError, match="dofs"):
+        TimeResponseView(dofs=("z_p",))
+    with pytest.raises(ValueError, match="without"):
+        TimeResponseView().update(None, steady[1])
+    with pytest.raises(ValueError, match="orders"):
+        SpectrumView(orders=0)
+    with pytest.raises(ValueError, match="SteadyState"):
+        SpectrumView().update(runs[0], steady[1])
+
+
 # --- widgets ----------------------------------------------------------------------------------------
 @pytest.fixture
 def shown(monkeypatch):
@@ -180,8 +275,13 @@ def test_widget_draws_and_redraws(builder, shown, solved):
     assert isinstance(box.children[-1], w.Output)
     assert len(shown) == 1 and isinstance(shown[0], Figure)
     assert [p.mu0 for p in solved] == [0.0, 0.1]  # without, with
+    legend_labels = [t.get_text() for t in shown[0].axes[0].get_legend().get_texts()]
+    assert "with friction (μ₀ = 0.1)" in " ".join(legend_labels)
     _slider(box, "μ0").value = 0.2
-    assert len(shown) == 2 and isinstance(shown[1], Figure) and shown[1] is not shown[0]
+    # The widget's view: the same figure, updated in place for the new mu0.
+    assert len(shown) == 2 and shown[1] is shown[0]
+    legend_labels = [t.get_text() for t in shown[1].axes[0].get_legend().get_texts()]
+    assert "with friction (μ₀ = 0.2)" in " ".join(legend_labels)
     assert solved[-1].mu0 == 0.2 and solved[-2].mu0 == 0.0
 
 

@@ -41,3 +41,16 @@ def new_axes(ax: Axes | None = None, *, figsize: tuple[float, float] = (7.0, 3.2
 def new_figure(nrows: int, ncols: int, *, figsize: tuple[float, float], **kw: Any) -> tuple[Figure, Any]:
     """A fresh constrained-layout figure with a grid of axes."""
     return plt.subplots(nrows, ncols, figsize=figsize, layout="constrained", **kw)
+
+
+def fixed_margin_figure(
+    figsize: tuple[float, float], *, dpi: float | None = None, **margins: float
+) -> Figure:
+    """A figure outside pyplot with fixed subplot margins (``Figure.subplots_adjust`` keywords).
+
+    The widgets redraw on every slider move; Matplotlib's constrained layout would cost a large part
+    of each redraw, and their panels and labels never change size, so fixed margins do the job.
+    """
+    fig = Figure(figsize=figsize, dpi=dpi)
+    fig.subplots_adjust(**margins)
+    return fig

@@ -41,7 +41,7 @@ Result = Union[SteadyState, TimeResponse]
 MS = 1e3  # s -> ms
 _DOF_LABEL = {"y_p": LABELS["a_y"], "x_p": LABELS["a_x"]}
 _DOF_SHORT = {"y_p": "Y", "x_p": "X"}
-# Plain-Unicode labels for the light (overlay) variants drawn by the widgets: mathtext costs a
+# Plain-Unicode labels for the widgets' views (response_views): mathtext costs a
 # noticeable part of every redraw.
 _PLAIN = {"t_ms": "time t (ms)", "f_hz": "frequency f (Hz)",
           "y_p": "pinion acceleration ÿp (m/s²)", "x_p": "pinion acceleration ẍp (m/s²)"}
@@ -66,6 +66,16 @@ def _check_periods(n_periods: int) -> int:
     if not isinstance(n_periods, (int, np.integer)) or isinstance(n_periods, bool) or n_periods < 1:
         raise ValueError(f"n_periods={n_periods!r} is invalid: must be an integer >= 1")
     return int(n_periods)
+
+
+def _check_orders(orders: int) -> int:
+    if not isinstance(orders, (int, np.integer)) or isinstance(orders, bool) or orders < 1:
+        raise ValueError(f"orders={orders!r} is invalid: must be an integer >= 1")
+    return int(orders)
+
+
+def _amplitude_label(dof: str) -> str:
+    return f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)"
 
 
 def _dof_label(dof: str, plain: bool = False) -> str:
@@ -144,11 +154,20 @@ def _panel_grid(
     return fig, np.array(fig.subplots(n_rows, ncols, squeeze=False, **share))
 
 
-def _case_grid(fig: Figure | None, n_rows: int, overlay: bool) -> tuple[Figure, NDArray[Any]]:
-    """Two columns (without, with friction), or one with both cases overlaid."""
-    ncols = 1 if overlay else 2
-    return _panel_grid(fig, n_rows, ncols, width=9.0 if ncols == 2 else 8.0, row_height=2.5,
-                       sharex=True, sharey="row")
+def _case_grid(fig: Figure | None, n_rows: int) -> tuple[Figure, NDArray[Any]]:
+    """Two columns, without and with friction, rows sharing their vertical scale."""
+    return _panel_grid(fig, n_rows, 2, width=9.0, row_height=2.5, sharex=True, sharey="row")
+
+
+def _paper_band(case: str, dof: str) -> tuple[float, bool] | None:
+    """The paper's peak for a case and dof, and whether it is only a lower bound; None if not reported.
+
+    The paper gives Y with friction only as "more than twice" the value without.
+    """
+    ref = _paper_value(case, dof)
+    if ref is None or ref["peak"] <= 0.0:
+        return None
+    return float(ref["peak"]), case == "with" and dof == "y_p"
 
 
 def time_response_figure(
@@ -157,59 +176,39 @@ def time_response_figure(
     n_periods: int = 5,
     *,
     dofs: Sequence[str] = ("y_p", "x_p"),
-    overlay: bool = False,
     paper: bool = True,
     fig: Figure | None = None,
 ) -> Figure:
     """Paper Figs. 7 and 8: steady-state pinion accelerations without and with friction.
 
     A grid of (dof) rows x (without, with) columns over ``n_periods`` mesh periods, rows sharing
-    their vertical scale. With ``overlay=True``: one column, both cases in each panel, the peaks in
-    the panel titles and a single legend (lighter to draw; used by the widget). With ``paper=True``
-    the paper's reported amplitudes are drawn as grey lines at +/- the value (dotted for Y with
-    friction, where the paper gives only a lower bound, "more than twice").
+    their vertical scale. With ``paper=True`` the paper's reported amplitudes are drawn as grey
+    lines at +/- the value (dotted for Y with friction, where the paper gives only a lower bound,
+    "more than twice"). The widgets draw both cases in one panel instead:
+    :class:`gearlib.figures.response_views.TimeResponseView`.
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
-    fig, axes = _case_grid(fig, len(dofs), overlay)
+    fig, axes = _case_grid(fig, len(dofs))
     for row, dof in enumerate(dofs):
-        summary = []
         for col, res in enumerate(cases):
             case = _case(res)
-            ax = axes[row, 0 if overlay else col]
+            ax = axes[row, col]
             t, a = _steady_series(res, dof, n_periods)
-            peak = _peak(res, dof, n_periods)
-            label = _case_title(res) if overlay else f"this model: peak {peak:.0f}"
-            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=label)
-            ref = _paper_value(case, dof) if paper else None
-            bound = case == "with" and dof == "y_p"
-            if ref is not None and ref["peak"] > 0.0:
-                paper_label = f"paper: {'more than ' if bound else ''}{ref['peak']:.0f}"
-                if overlay:
-                    paper_label = "paper's amplitude" if row == 0 and col == 0 else None
+            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=f"this model: peak {_peak(res, dof, n_periods):.0f}")
+            band = _paper_band(case, dof) if paper else None
+            if band is not None:
+                value, bound = band
                 for sign in (1.0, -1.0):
-                    ax.axhline(sign * ref["peak"], color=COLORS["paper"], ls=":" if bound else "--", lw=1.0,
-                               label=paper_label if sign > 0 else None)
-            paper_text = "" if ref is None else f" (paper {'> ' if bound else ''}{ref['peak']:.0f})"
-            summary.append(f"{peak:.0f}{paper_text} {case}")
-            if not overlay:
-                ax.axhline(0.0, color="0.8", lw=0.6, zorder=0)
-                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
-                if row == 0:
-                    ax.set_title(_case_title(res))
-        if overlay:
-            # An explicit y turns off Matplotlib's automatic title placement, which costs a
-            # tight-bbox pass over the axes on every draw (a third of a widget update).
-            axes[row, 0].set_title(f"{_DOF_SHORT.get(dof, dof)} peak: " + ", ".join(summary) + " friction",
-                                   fontsize="medium", y=1.0)
-        axes[row, 0].set_ylabel(_dof_label(dof, plain=overlay))
-    if overlay:
-        handles, labels = axes[0, 0].get_legend_handles_labels()
-        order = sorted(range(len(labels)), key=lambda i: labels[i].startswith("paper"))  # paper last
-        axes[0, 0].legend([handles[i] for i in order], [labels[i] for i in order], loc="upper right",
-                          fontsize="small", framealpha=0.85, ncols=3)
+                    ax.axhline(sign * value, color=COLORS["paper"], ls=":" if bound else "--", lw=1.0,
+                               label=f"paper: {'more than ' if bound else ''}{value:.0f}" if sign > 0 else None)
+            ax.axhline(0.0, color="0.8", lw=0.6, zorder=0)
+            ax.legend(loc="upper right", fontsize="small", framealpha=0.85)
+            if row == 0:
+                ax.set_title(_case_title(res))
+        axes[row, 0].set_ylabel(_dof_label(dof))
     for ax in axes[-1]:
-        ax.set_xlabel(_PLAIN["t_ms"] if overlay else LABELS["t_ms"])
+        ax.set_xlabel(LABELS["t_ms"])
     return fig
 
 
@@ -296,7 +295,6 @@ def spectrum_figure(
     orders: int = 10,
     f_max_hz: float | None = None,
     dofs: Sequence[str] = ("y_p", "x_p"),
-    overlay: bool = False,
     fig: Figure | None = None,
 ) -> Figure:
     """Paper Figs. 9 and 10: single-sided amplitude spectra of the steady-state pinion accelerations.
@@ -305,51 +303,40 @@ def spectrum_figure(
     function); a :class:`SteadyState` gives its exact harmonic lines at k GMF, k = 1..``orders``.
     ``exact`` (periodic solutions without and with friction) adds the exact amplitudes as markers on
     top of FFT spectra. The frequency axis ends at ``f_max_hz`` (default ``orders + 0.5`` GMF).
-    With ``overlay=True`` both cases share one panel per dof, their lines drawn side by side (moved
-    by -/+ 0.06 GMF so that both show; lighter to draw, used by the widget).
+    The widgets draw both cases in one panel instead:
+    :class:`gearlib.figures.response_views.SpectrumView`.
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
-    n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
-    if not isinstance(orders, (int, np.integer)) or orders < 1:
-        raise ValueError(f"orders={orders!r} is invalid: must be an integer >= 1")
+    n_periods, dofs, orders = _check_periods(n_periods), _check_dofs(dofs), _check_orders(orders)
     if exact is not None and (len(exact) != 2 or not all(isinstance(s, SteadyState) for s in exact)):
         raise ValueError("exact must be a pair (SteadyState without friction, SteadyState with friction)")
     gmf = gear_geometry(cases[0].params).gmf_hz
     f_max = (orders + 0.5) * gmf if f_max_hz is None else float(f_max_hz)
     if not (math.isfinite(f_max) and f_max > 0):
         raise ValueError(f"f_max_hz={f_max_hz!r} is out of range: valid range is (0, inf) Hz")
-    fig, axes = _case_grid(fig, len(dofs), overlay)
+    fig, axes = _case_grid(fig, len(dofs))
     for col, res in enumerate(cases):
         case = _case(res)
-        shift = (col - 0.5) * 0.12 * gmf if overlay else 0.0
         for row, dof in enumerate(dofs):
-            ax = axes[row, 0 if overlay else col]
+            ax = axes[row, col]
             f, amp = _spectrum_lines(res, dof, n_periods, orders)
             keep = f <= f_max
             label = (f"FFT of the time integration, {n_periods} periods" if isinstance(res, TimeResponse)
                      else "periodic solver, exact lines")
-            if overlay:
-                label = f"{_case_title(res)}: {label}"
-            ax.vlines(f[keep] + shift, 0.0, amp[keep], color=COLORS[case], lw=1.6, label=label)
+            ax.vlines(f[keep], 0.0, amp[keep], color=COLORS[case], lw=1.6, label=label)
             if exact is not None:
                 fe, ae = _spectrum_lines(exact[col], dof, n_periods, orders)
                 ke = fe <= f_max
-                ax.plot(fe[ke] + shift, ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9,
-                        label="periodic solver (exact)" if col == 0 or not overlay else None)
-            if not overlay:
-                ax.legend(loc="best", fontsize="small", framealpha=0.85)
-            elif col == 1 and row == 0:
-                ax.legend(loc="upper right", fontsize="small", framealpha=0.85)  # one legend: same colours below
-            if row == 0 and not overlay:
+                ax.plot(fe[ke], ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9, label="periodic solver (exact)")
+            ax.legend(loc="best", fontsize="small", framealpha=0.85)
+            if row == 0:
                 ax.set_title(_case_title(res))
             if row == len(dofs) - 1:
-                ax.set_xlabel(_PLAIN["f_hz"] if overlay else LABELS["f_hz"])
+                ax.set_xlabel(LABELS["f_hz"])
             if col == 0:
-                ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)")
+                ax.set_ylabel(_amplitude_label(dof))
     for ax in axes[:, 0]:
         ax.set_ylim(bottom=0.0)  # after all lines are drawn: the shared top keeps the row's largest line
-    if overlay:
-        axes[0, 0].set_title("Steady-state spectra without and with friction", y=1.0)  # no auto placement
     axes[0, 0].set_xlim(0.0, f_max)
     return fig
 
@@ -371,9 +358,7 @@ def harmonic_bars_figure(
     (hatched, for the orders it reports).
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
-    dofs = _check_dofs(dofs)
-    if not isinstance(orders, (int, np.integer)) or orders < 1:
-        raise ValueError(f"orders={orders!r} is invalid: must be an integer >= 1")
+    dofs, orders = _check_dofs(dofs), _check_orders(orders)
     gmf = gear_geometry(cases[0].params).gmf_hz
     if fig is None:
         fig, axes = new_figure(1, len(dofs), figsize=(4.6 * len(dofs), 3.6), squeeze=False)
@@ -404,7 +389,7 @@ def harmonic_bars_figure(
             ax.bar_label(rects, labels=["" if np.isnan(v) else f"{v:.0f}" for v in vals], fontsize=6.5,
                          padding=1, rotation=90)
         ax.set_xticks(k, [f"{kk}$\\times$GMF\n{kk * gmf:.0f} Hz" for kk in k])
-        ax.set_ylabel(f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)")
+        ax.set_ylabel(_amplitude_label(dof))
         ax.set_title(f"pinion {_DOF_SHORT.get(dof, dof)} direction")
         ax.margins(y=0.18)
         ax.set_ylim(bottom=0.0)

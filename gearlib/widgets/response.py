@@ -1,7 +1,7 @@
 """Widgets of the chapters "Time response" and "Spectra".
 
-Both use the periodic solver (:func:`gearlib.periodic.periodic_steady_state`, tens of milliseconds
-per parameter set), never the time integration. Each redraw solves the steady state twice: once
+Both use the periodic solver (:func:`gearlib.periodic.periodic_steady_state`, about 7 ms per
+parameter set), never the time integration. Each redraw solves the steady state twice: once
 without friction (``mu0 = 0``) and once with the slider's ``mu0``.
 
 The torque slider sets the pinion torque ``T_p``; the load torque follows it,
@@ -11,6 +11,9 @@ The torque slider sets the pinion torque ``T_p``; the load torque follows it,
 Some parameter sets have no stable periodic response (parametric resonance, e.g. little damping near
 1650 rpm): the solver raises :class:`gearlib.periodic.ParametricInstabilityError`, and the widget
 shows that message in place of the figure.
+
+The figures are views (:mod:`gearlib.figures.response_views`): built once per widget, their data
+replaced on every change, which halves the drawing time of an update (``benchmarks/README.md``).
 """
 
 from __future__ import annotations
@@ -21,7 +24,8 @@ from typing import Callable
 import ipywidgets as w
 from matplotlib.figure import Figure
 
-from ..figures.response import harmonic_bars_figure, message_figure, spectrum_figure, time_response_figure
+from ..figures.response import harmonic_bars_figure, message_figure
+from ..figures.response_views import SpectrumView, TimeResponseView
 from ..parameters import GearParameters
 from ..periodic import ParametricInstabilityError, SteadyState, periodic_steady_state
 from ._base import parameter_widget
@@ -41,17 +45,6 @@ def _controls(base: GearParameters) -> dict[str, w.ValueWidget]:
         "zeta_mesh": w.FloatSlider(value=base.zeta_mesh, min=0.0, max=0.3, step=0.01, description="ζ mesh",
                                    style=style, readout_format=".2f"),
     }
-
-
-def _light_figure() -> Figure:
-    """A figure with fixed margins for the widgets' two stacked panels.
-
-    The book's figures use constrained layout; here the layout engine would cost about a third of
-    every redraw, so the margins are fixed instead (the panels and labels are always the same).
-    """
-    fig = Figure(figsize=(8.0, 5.2), dpi=80)  # fewer pixels to render per change
-    fig.subplots_adjust(left=0.11, right=0.98, bottom=0.1, top=0.93, hspace=0.12)
-    return fig
 
 
 def _steady_pair_widget(
@@ -79,22 +72,19 @@ def _steady_pair_widget(
 def time_response_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:
     """Sliders (mu0, speed, torque, mesh damping ratio) -> steady-state Y and X accelerations.
 
-    Returns a VBox whose output area holds the figure of
-    :func:`gearlib.figures.response.time_response_figure` for the base parameters.
+    Returns a VBox whose output area holds the figure of a
+    :class:`gearlib.figures.response_views.TimeResponseView`, built once and updated on every change.
     """
-    return _steady_pair_widget(
-        lambda a, b: time_response_figure(a, b, n_periods=n_periods, overlay=True, fig=_light_figure()), base
-    )
+    return _steady_pair_widget(TimeResponseView(n_periods).update, base)
 
 
 def spectra_widget(base: GearParameters | None = None, orders: int = 6, bars: bool = False) -> w.VBox:
     """Sliders (mu0, speed, torque, mesh damping ratio) -> exact mesh-harmonic spectra, Y and X.
 
-    Draws :func:`gearlib.figures.response.spectrum_figure` of the two periodic solutions (lines at
-    k GMF, k = 1..``orders``), or with ``bars=True`` the harmonic bar chart next to the paper's.
+    Draws the lines at k GMF, k = 1..``orders``, of the two periodic solutions in a
+    :class:`gearlib.figures.response_views.SpectrumView`, or with ``bars=True`` the harmonic bar chart
+    next to the paper's (:func:`gearlib.figures.response.harmonic_bars_figure`, rebuilt per change).
     """
     if bars:
-        return _steady_pair_widget(lambda a, b: harmonic_bars_figure(a, b), base)
-    return _steady_pair_widget(
-        lambda a, b: spectrum_figure(a, b, orders=orders, overlay=True, fig=_light_figure()), base
-    )
+        return _steady_pair_widget(harmonic_bars_figure, base)
+    return _steady_pair_widget(SpectrumView(orders).update, base)

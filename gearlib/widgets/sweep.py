@@ -14,19 +14,13 @@ import ipywidgets as w
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..figures._style import fixed_margin_figure
 from ..figures.sweep import order_plot_figure
 from ..parameters import GearParameters
 from ..sweep import resonance_speeds, speed_sweep
 from ._base import parameter_widget
 
 __all__ = ["sweep_widget"]
-
-
-def _light_figure() -> Figure:
-    """Two stacked panels with fixed margins: the constrained layout engine would cost a large part of a redraw."""
-    fig = Figure(figsize=(8.0, 5.6))
-    fig.subplots_adjust(left=0.12, right=0.98, bottom=0.09, top=0.94, hspace=0.08)
-    return fig
 
 
 def sweep_widget(
@@ -58,7 +52,8 @@ def sweep_widget(
         a, b = rng.value
         speeds = np.linspace(a, b, n_speeds) if b > a else np.array([a])
         sweep = speed_sweep(p, speeds, orders=orders)
-        return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm, fig=_light_figure())
+        fig = fixed_margin_figure((8.0, 5.6), left=0.12, right=0.98, bottom=0.09, top=0.94, hspace=0.08)
+        return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm, fig=fig)
 
     box = parameter_widget({"mu0": mu0}, draw, base)
     controls, status, out = box.children

@@ -19,6 +19,7 @@ import ipywidgets as w
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from ..figures._style import fixed_margin_figure
 from ..figures.response import message_figure
 from ..figures.scorecard import variant_response_figure
 from ..parameters import GearParameters
@@ -35,13 +36,6 @@ def linear_variants(base: GearParameters | None = None) -> list[str]:
     return [name for name, (_, changes) in VARIANTS.items() if base.replace(**changes).friction_is_piecewise_affine]
 
 
-def _light_figure() -> Figure:
-    """Fixed margins instead of constrained layout: the layout engine would dominate every redraw."""
-    fig = Figure(figsize=(10.0, 5.4))
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.1, top=0.93, hspace=0.15, wspace=0.25)
-    return fig
-
-
 def variant_figure(name: str, mu0: float, base: GearParameters | None = None) -> Figure:
     """The widget's figure for one variant and one mu0 (raises ValueError for bad input)."""
     base = GearParameters() if base is None else base
@@ -52,7 +46,8 @@ def variant_figure(name: str, mu0: float, base: GearParameters | None = None) ->
     if not p.friction_is_piecewise_affine:
         raise ValueError(f"variant={name!r} is nonlinear (time integration only); choose a linear variant")
     without, with_ = periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
-    return variant_response_figure(without, with_, title=f"{name}: {desc}", fig=_light_figure())
+    fig = fixed_margin_figure((10.0, 5.4), left=0.08, right=0.98, bottom=0.1, top=0.93, hspace=0.15, wspace=0.25)
+    return variant_response_figure(without, with_, title=f"{name}: {desc}", fig=fig)
 
 
 def variant_widget(base: GearParameters | None = None) -> w.VBox:

@@ -1,0 +1,170 @@
+"""Views of the widgets of "Time response" and "Spectra": figures built once, then updated in place.
+
+A widget redraws on every slider move. Building a fresh two-panel Matplotlib figure each time costs
+about as much as rendering it; a view keeps its axes, labels and artists and replaces only what new
+results change (the data, colours, titles, legend and axis limits). ``view.update(without, with_)``
+returns the same figure every time, and it shows what a view built afresh for those results would
+show (``tests/test_figures_response.py`` checks this after a round trip through other parameters).
+
+Both cases share one panel per dof (the book's own figures, :func:`~gearlib.figures.response.time_response_figure`
+and :func:`~gearlib.figures.response.spectrum_figure`, put them side by side), and the labels are plain
+Unicode, not mathtext, which is slow to lay out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+
+from ..geometry import gear_geometry
+from ..periodic import SteadyState
+from ._style import COLORS, fixed_margin_figure
+from .response import (
+    _DOF_SHORT,
+    _PLAIN,
+    MS,
+    Result,
+    _amplitude_label,
+    _case,
+    _case_title,
+    _check_dofs,
+    _check_orders,
+    _check_periods,
+    _check_result,
+    _dof_label,
+    _paper_band,
+    _peak,
+    _spectrum_lines,
+    _steady_series,
+)
+
+__all__ = ["TimeResponseView", "SpectrumView"]
+
+_LEGEND = {"loc": "upper right", "fontsize": "small", "framealpha": 0.85}
+
+
+def _stacked_panels(n_rows: int) -> tuple[Figure, list]:
+    """One column of panels sharing the time/frequency axis, fixed margins, its own Agg canvas.
+
+    The canvas is attached once so that every ``savefig`` reuses it and its renderer.
+    """
+    fig = fixed_margin_figure((8.0, 5.2), dpi=80, left=0.11, right=0.98, bottom=0.1, top=0.93, hspace=0.12)
+    FigureCanvasAgg(fig)
+    return fig, list(fig.subplots(n_rows, 1, sharex=True, squeeze=False)[:, 0])
+
+
+class TimeResponseView:
+    """Steady-state accelerations without and with friction, both in one panel per dof.
+
+    Parameters
+    ----------
+    n_periods : int
+        Mesh periods shown (>= 1).
+    dofs : sequence of str
+        Degrees of freedom, one panel each (names of :data:`gearlib.equations.DOF_NAMES`).
+    paper : bool
+        Draw the paper's reported peaks as grey lines at +/- the value (dotted where the paper gives
+        only a lower bound).
+
+    Each panel's title gives both peaks (m/s^2) next to the paper's values.
+    """
+
+    def __init__(self, n_periods: int = 3, *, dofs: Sequence[str] = ("y_p", "x_p"), paper: bool = True) -> None:
+        self.n_periods, self.dofs, self.paper = _check_periods(n_periods), _check_dofs(dofs), bool(paper)
+        self.fig, self.axes = _stacked_panels(len(self.dofs))
+        self._curves: list[list[Line2D]] = []
+        self._bands: list[list[tuple[Line2D, Line2D]]] = []  # per panel, per case: the +/- paper lines
+        for ax, dof in zip(self.axes, self.dofs):
+            self._curves.append([ax.plot([], [], lw=1.2)[0] for _ in range(2)])
+            self._bands.append([(ax.axhline(0.0, color=COLORS["paper"], lw=1.0),
+                                 ax.axhline(0.0, color=COLORS["paper"], lw=1.0)) for _ in range(2)])
+            ax.set_ylabel(_dof_label(dof, plain=True))
+        self.axes[-1].set_xlabel(_PLAIN["t_ms"])
+
+    def update(self, without: Result, with_: Result) -> Figure:
+        """Show ``without`` (mu0 = 0) and ``with_`` (friction); returns the view's figure."""
+        cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+        paper_handle = None
+        for ax, dof, curves, bands in zip(self.axes, self.dofs, self._curves, self._bands):
+            summary = []
+            for res, curve, (upper, lower) in zip(cases, curves, bands):
+                case = _case(res)
+                t, a = _steady_series(res, dof, self.n_periods)
+                curve.set_data(t * MS, a)
+                curve.set_color(COLORS[case])
+                band = _paper_band(case, dof) if self.paper else None
+                for sign, line in ((1.0, upper), (-1.0, lower)):
+                    line.set_visible(band is not None)
+                    if band is not None:
+                        line.set_ydata([sign * band[0]] * 2)
+                        line.set_linestyle(":" if band[1] else "--")
+                paper_text = ""
+                if band is not None:
+                    paper_handle = upper if paper_handle is None else paper_handle
+                    paper_text = f" (paper {'> ' if band[1] else ''}{band[0]:.0f})"
+                summary.append(f"{_peak(res, dof, self.n_periods):.0f}{paper_text} {case}")
+            # An explicit y turns off Matplotlib's automatic title placement (a tight-bbox pass per draw).
+            ax.set_title(f"{_DOF_SHORT.get(dof, dof)} peak: " + ", ".join(summary) + " friction",
+                         fontsize="medium", y=1.0)
+            ax.relim(visible_only=True)
+        for ax in self.axes:  # after every relim: the panels share their time axis
+            ax.autoscale_view()
+        handles = list(self._curves[0]) + ([paper_handle] if paper_handle is not None else [])
+        labels = [_case_title(res) for res in cases] + ["paper's amplitude"]
+        self.axes[0].legend(handles, labels[:len(handles)], ncols=3, **_LEGEND)
+        return self.fig
+
+
+class SpectrumView:
+    """Exact mesh-harmonic lines of two steady states, without and with friction, in one panel per dof.
+
+    Parameters
+    ----------
+    orders : int
+        Harmonics shown, k GMF for k = 1..``orders`` (>= 1); the frequency axis ends at
+        ``orders + 0.5`` GMF.
+    dofs : sequence of str
+        Degrees of freedom, one panel each.
+
+    The two cases' lines sit side by side, moved by -/+ 0.06 GMF so that both show.
+    """
+
+    def __init__(self, orders: int = 6, *, dofs: Sequence[str] = ("y_p", "x_p")) -> None:
+        self.orders, self.dofs = _check_orders(orders), _check_dofs(dofs)
+        self.fig, self.axes = _stacked_panels(len(self.dofs))
+        self._lines: list[list[LineCollection]] = []
+        for ax, dof in zip(self.axes, self.dofs):
+            pair = [LineCollection([], lw=1.6) for _ in range(2)]
+            for coll in pair:
+                ax.add_collection(coll, autolim=False)  # limits are set from the amplitudes in update()
+            self._lines.append(pair)
+            ax.set_ylabel(_amplitude_label(dof))
+        self.axes[0].set_title("Steady-state spectra without and with friction", y=1.0)  # no auto placement
+        self.axes[-1].set_xlabel(_PLAIN["f_hz"])
+
+    def update(self, without: SteadyState, with_: SteadyState) -> Figure:
+        """Show the harmonics of ``without`` (mu0 = 0) and ``with_``; returns the view's figure."""
+        cases = (without, with_)
+        for name, res in zip(("without", "with_"), cases):
+            if not isinstance(res, SteadyState):
+                raise ValueError(f"{name} must be a SteadyState (exact harmonics), got {type(res).__name__}")
+        gmf = gear_geometry(without.params).gmf_hz
+        for ax, dof, pair in zip(self.axes, self.dofs, self._lines):
+            top = 0.0
+            for col, (res, coll) in enumerate(zip(cases, pair)):
+                f, amp = _spectrum_lines(res, dof, 1, self.orders)
+                f = f + (col - 0.5) * 0.12 * gmf
+                coll.set_segments([np.array([[fk, 0.0], [fk, ak]]) for fk, ak in zip(f, amp)])
+                coll.set_color(COLORS[_case(res)])
+                coll.set_label(f"{_case_title(res)}: periodic solver, exact lines")
+                top = max(top, float(np.max(amp, initial=0.0)))
+            # 5 % headroom, as autoscaling would give; an all-zero panel (X without friction) keeps a unit scale.
+            ax.set_ylim(0.0, 1.05 * top if top > 0.0 else 1.0)
+        self.axes[0].set_xlim(0.0, (self.orders + 0.5) * gmf)
+        self.axes[0].legend(**_LEGEND)
+        return self.fig
