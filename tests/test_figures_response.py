@@ -193,6 +193,15 @@ def test_time_response_view_draws_the_periodic_orbit(steady):
         assert all(lo <= np.min(ln.get_ydata()) and np.max(ln.get_ydata()) <= hi for ln in ax.lines if ln.get_visible())
 
 
+def test_time_response_view_of_time_integrations(runs):
+    # A run shows its last n_periods mesh periods (16 samples each, plus the closing sample).
+    fig = TimeResponseView(n_periods=2).update(*runs)
+    for col, run in enumerate(runs):
+        t, a = fig.axes[0].lines[col].get_data()
+        assert t.size == 2 * 16 + 1
+        np.testing.assert_array_equal(a, run.acceleration[DOF_NAMES.index("y_p")][-t.size:])
+
+
 def test_time_response_view_paper_lines(steady):
     fig = TimeResponseView().update(*steady)
     bands = [ln for ln in fig.axes[0].lines[2:] if ln.get_visible()]

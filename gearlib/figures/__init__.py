@@ -2,4 +2,6 @@
 
 Every function takes a result or parameters and an optional Matplotlib ``Axes``/``Figure`` and
 returns the ``Figure``. They draw; they compute nothing the model core does not already provide.
+The widgets' views in :mod:`gearlib.figures.response_views` are the exception to "one call, one
+figure": built once, they update their figure in place on every slider move.
 """

@@ -87,7 +87,11 @@ class TimeResponseView:
         self.axes[-1].set_xlabel(_PLAIN["t_ms"])
 
     def update(self, without: Result, with_: Result) -> Figure:
-        """Show ``without`` (mu0 = 0) and ``with_`` (friction); returns the view's figure."""
+        """Show ``without`` (mu0 = 0) and ``with_`` (friction); returns the view's figure.
+
+        Each is a :class:`~gearlib.periodic.SteadyState` (one period, repeated) or a
+        :class:`~gearlib.simulation.TimeResponse` (its last ``n_periods`` mesh periods).
+        """
         cases = (_check_result(without, "without"), _check_result(with_, "with_"))
         paper_handle = None
         for ax, dof, curves, bands in zip(self.axes, self.dofs, self._curves, self._bands):
