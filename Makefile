@@ -66,10 +66,7 @@ chromium:
 
 # Re-execute every chapter in place (after a change in gearlib), storing outputs and widget state.
 notebooks: $(STAMP)
-	@for nb in book/*.ipynb; do \
-	    echo "executing $$nb"; \
-	    $(VENV)/bin/jupyter execute --inplace --timeout=600 "$$nb" || exit 1; \
-	done
+	$(PY) scripts/execute_notebooks.py book/*.ipynb
 
 # A placeholder notebook for every chapter of _toc.yml that does not exist yet (never overwrites).
 placeholders: $(STAMP)

@@ -9,9 +9,11 @@ accelerations (y_p, x_p, theta_p at 1-3 x GMF) are computed three ways:
 
 Each integrator runs at the loosest tolerance (from a ladder) whose harmonics agree with the exact
 orbit sampled the same way to 1e-6 relative. Times are medians of repeated runs; ratios are to LSODA
-measured in the same run; peak memory is from tracemalloc. Usage::
+measured in the same run; peak memory is from tracemalloc. At the end: a 500-speed sweep, and the
+widget updates of chapters 7-8 with where their time goes (``--widget-only`` runs just that part).
+Usage::
 
-    .venv/bin/python benchmarks/bench_steady_state.py [--repeats N] [--t-end S]
+    .venv/bin/python benchmarks/bench_steady_state.py [--repeats N] [--t-end S] [--widget-only]
 """
 
 from __future__ import annotations
@@ -120,13 +122,14 @@ def main() -> None:
     widget_timing()
 
 
-def widget_timing(repeats: int = 9) -> None:
+def widget_timing() -> None:
     """Compute + redraw of the widgets of chapters 7-8, each slider move timed end to end.
 
     An update solves two steady states, updates the view's figure and renders its PNG
-    (gearlib.widgets._base.show_figure). The baseline, in the same run, builds a fresh figure on
-    every move (what the widgets did before the views). Outside a kernel ``display`` would print the
-    image's repr, so it is replaced by a no-op; the PNG is still rendered and encoded.
+    (gearlib.widgets._base.show_figure). The baseline, in the same run, builds a fresh view (a new
+    figure) on every move, as the widgets did before they kept one. Outside a kernel ``display``
+    would print the image's repr, so it is replaced by a no-op; the PNG is still rendered and encoded.
+    Then the time-response update is split into its parts (medians of 15).
     """
     import matplotlib
 
@@ -137,7 +140,7 @@ def widget_timing(repeats: int = 9) -> None:
 
     widget_base.display = lambda *_: None
     p = GearParameters()
-    mu0_values = [0.05, 0.15, 0.1, 0.2, 0.12, 0.08, 0.18, 0.03, 0.25][:repeats]
+    mu0_values = [0.05, 0.15, 0.1, 0.2, 0.12, 0.08, 0.18, 0.03, 0.25]
 
     def slider_median(make_widget) -> float:
         times = []
@@ -150,23 +153,47 @@ def widget_timing(repeats: int = 9) -> None:
                 times.append(time.perf_counter() - t0)
         return statistics.median(times)
 
-    def compute() -> None:
-        periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
-
-    t_compute, _ = timed(compute, repeats)
     rows = [
         ("time response", lambda: widget_response.time_response_widget(),
          lambda: widget_response._steady_pair_widget(lambda a, b: TimeResponseView().update(a, b), None)),
         ("spectra", lambda: widget_response.spectra_widget(),
          lambda: widget_response._steady_pair_widget(lambda a, b: SpectrumView().update(a, b), None)),
     ]
-    print(f"\nwidget updates (mu0 slider, median of {len(mu0_values)}; the two steady states alone: "
-          f"{1e3 * t_compute:.1f} ms)")
-    print("| widget | view updated in place (ms) | figure rebuilt per move (ms) | ratio |")
+    print(f"\nwidget updates (mu0 slider, median of {len(mu0_values)} moves)")
+    print("| widget | view updated in place (ms) | fresh view per move (ms) | ratio |")
     print("|---|---|---|---|")
     for name, view_widget, rebuild_widget in rows:
         t_view, t_rebuild = slider_median(view_widget), slider_median(rebuild_widget)
         print(f"| {name} | {1e3 * t_view:.0f} | {1e3 * t_rebuild:.0f} | {t_rebuild / t_view:.2f}x |")
+
+    pair = periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
+    view = TimeResponseView()
+    view.update(*pair)
+    bare = TimeResponseView()  # the same figure without any text: what the text costs to draw
+    bare.update(*pair)
+    bare.axes[0].get_legend().remove()
+    for ax in bare.axes:
+        ax.tick_params(labelleft=False, labelbottom=False)
+        ax.set_title("")
+        ax.set_ylabel("")
+        ax.set_xlabel("")
+
+    def png(level: int) -> None:
+        view.fig.savefig(io.BytesIO(), format="png", pil_kwargs={"compress_level": level})
+
+    parts = [
+        ("two steady states", lambda: (periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p))),
+        ("view.update", lambda: view.update(*pair)),
+        ("Agg draw", view.fig.canvas.draw),
+        ("Agg draw, no text items", bare.fig.canvas.draw),
+        ("savefig PNG, zlib level 1 (draw + encode)", lambda: png(1)),
+        ("savefig PNG, zlib level 6 (draw + encode)", lambda: png(6)),
+    ]
+    print("\ntime-response update, its parts (median of 15)")
+    print("| part | ms |")
+    print("|---|---|")
+    for name, fn in parts:
+        print(f"| {name} | {1e3 * timed(fn, 15)[0]:.1f} |")
 
 
 if __name__ == "__main__":

@@ -159,15 +159,39 @@ def other_steady():
     return periodic_steady_state(SLOW.replace(mu0=0.0)), periodic_steady_state(SLOW.replace(mu0=0.0))
 
 
-@pytest.mark.parametrize("view_class", [TimeResponseView, SpectrumView])
-def test_updated_view_shows_what_a_fresh_view_shows(view_class, steady, other_steady):
-    # Pixel for pixel: no data, colour, title, legend entry or limit of the earlier results survives.
-    view = view_class()
-    first = _pixels(view.update(*steady))
-    assert view.update(*other_steady) is view.fig
-    assert not np.array_equal(_pixels(view.fig), first)
-    np.testing.assert_array_equal(_pixels(view.update(*steady)), first)
-    np.testing.assert_array_equal(_pixels(view_class().update(*steady)), first)
+@pytest.fixture(scope="module")
+def view_sets(steady, other_steady):
+    """Pairs that differ in speed (mesh period, GMF), in mu0 on either side and in load."""
+    fast = GearParameters(n_p_rpm=2900.0, mu0=0.25, T_p=80.0, T_g=80.0 * GearParameters().T_g / 36.0)
+    both_with = GearParameters(n_p_rpm=600.0, mu0=0.05)
+    return [steady, other_steady,
+            (periodic_steady_state(fast.replace(mu0=0.0)), periodic_steady_state(fast)),
+            (periodic_steady_state(both_with.replace(mu0=0.2)), periodic_steady_state(both_with))]
+
+
+@pytest.mark.parametrize("make_view", [TimeResponseView, SpectrumView,
+                                       lambda: TimeResponseView(1, dofs=("x_p", "y_p"), paper=False)])
+def test_updated_view_shows_what_a_fresh_view_shows(make_view, view_sets):
+    # Pixel for pixel, from every set to every other: no data, colour, line style, title, legend
+    # entry or axis limit of the earlier results survives an update.
+    fresh = [_pixels(make_view().update(*pair)) for pair in view_sets]
+    assert all(not np.array_equal(a, b) for i, a in enumerate(fresh) for b in fresh[i + 1:])
+    for i, first in enumerate(view_sets):
+        for j, second in enumerate(view_sets):
+            if i != j:
+                view = make_view()
+                view.update(*first)
+                assert view.update(*second) is view.fig
+                np.testing.assert_array_equal(_pixels(view.fig), fresh[j], err_msg=f"set {i} -> set {j}")
+
+
+def test_views_colour_by_friction_not_by_position(view_sets):
+    # mu0 = 0 on both sides: both drawn as "without friction"; friction on both sides: both "with".
+    for pair, colour in ((view_sets[1], COLORS["without"]), (view_sets[3], COLORS["with"])):
+        fig = TimeResponseView().update(*pair)
+        assert {to_hex(ln.get_color()) for ax in fig.axes for ln in ax.lines[:2]} == {colour}
+        fig = SpectrumView().update(*pair)
+        assert {to_hex(c.get_color()[0]) for ax in fig.axes for c in ax.collections} == {colour}
 
 
 def test_time_response_view_draws_the_periodic_orbit(steady):
@@ -320,5 +344,8 @@ def test_widget_reports_parametric_instability(builder, shown):
     _slider(box, "ζ mesh").value = 0.0  # no exception escapes the observer
     assert "No steady state" in message.value and "Floquet multiplier" in message.value
     assert shown[-1].axes[0].texts[0].get_text().startswith("No steady state")
-    _slider(box, "ζ mesh").value = 0.1  # back to a stable set: figure and no message
-    assert message.value == "" and len(shown[-1].axes) == 2
+    _slider(box, "ζ mesh").value = 0.1  # back to a stable set: the widget's own figure, no message
+    assert message.value == "" and shown[-1] is shown[0]
+    if builder is time_response_widget:  # ... showing the steady state of the current sliders
+        p = GearParameters(k_bx=1e8, k_by=1e8, zeta_bearing=0.001, n_p_rpm=1650.0, zeta_mesh=0.1)
+        assert f"{periodic_steady_state(p).peak_of('y_p'):.0f}" in shown[-1].axes[0].get_title()

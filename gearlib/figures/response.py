@@ -74,12 +74,16 @@ def _check_orders(orders: int) -> int:
     return int(orders)
 
 
+def _acceleration_unit(dof: str) -> str:
+    return "rad/s²" if dof.startswith("theta") else "m/s²"
+
+
 def _amplitude_label(dof: str) -> str:
-    return f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. (m/s²)"
+    return f"amplitude of {_DOF_SHORT.get(dof, dof)} acc. ({_acceleration_unit(dof)})"
 
 
 def _dof_label(dof: str, plain: bool = False) -> str:
-    unit = "rad/s²" if dof.startswith("theta") else "m/s²"
+    unit = _acceleration_unit(dof)
     if plain:
         return _PLAIN.get(dof, f"acceleration of {dof} ({unit})")
     return _DOF_LABEL.get(dof, f"acceleration of {dof} ({unit})")

@@ -1,10 +1,11 @@
 """Views of the widgets of "Time response" and "Spectra": figures built once, then updated in place.
 
 A widget redraws on every slider move. Building a fresh two-panel Matplotlib figure each time costs
-about as much as rendering it; a view keeps its axes, labels and artists and replaces only what new
+about half as much as rendering it; a view keeps its axes, labels and artists and replaces only what new
 results change (the data, colours, titles, legend and axis limits). ``view.update(without, with_)``
 returns the same figure every time, and it shows what a view built afresh for those results would
-show (``tests/test_figures_response.py`` checks this after a round trip through other parameters).
+show (``tests/test_figures_response.py`` checks this pixel for pixel, from every one of several
+parameter sets to every other).
 
 Both cases share one panel per dof (the book's own figures, :func:`~gearlib.figures.response.time_response_figure`
 and :func:`~gearlib.figures.response.spectrum_figure`, put them side by side), and the labels are plain
@@ -71,7 +72,7 @@ class TimeResponseView:
         Draw the paper's reported peaks as grey lines at +/- the value (dotted where the paper gives
         only a lower bound).
 
-    Each panel's title gives both peaks (m/s^2) next to the paper's values.
+    Each panel's title gives both peaks (m/s^2; rad/s^2 for a rotation) next to the paper's values.
     """
 
     def __init__(self, n_periods: int = 3, *, dofs: Sequence[str] = ("y_p", "x_p"), paper: bool = True) -> None:
@@ -109,7 +110,8 @@ class TimeResponseView:
                         line.set_linestyle(":" if band[1] else "--")
                 paper_text = ""
                 if band is not None:
-                    paper_handle = upper if paper_handle is None else paper_handle
+                    if ax is self.axes[0] and paper_handle is None:  # the legend sits in the first panel
+                        paper_handle = upper
                     paper_text = f" (paper {'> ' if band[1] else ''}{band[0]:.0f})"
                 summary.append(f"{_peak(res, dof, self.n_periods):.0f}{paper_text} {case}")
             # An explicit y turns off Matplotlib's automatic title placement (a tight-bbox pass per draw).

@@ -19,7 +19,8 @@ def show_figure(fig: Figure) -> None:
     Rendered with ``savefig``, a single Agg draw: Jupyter's inline backend would add a tight
     bounding-box pass, a second draw that costs about as much again on every slider move. The
     widgets' figures have fixed margins or a layout engine, so nothing is cut off. The PNG is
-    compressed at zlib level 1: about 10 % larger than the default level 6, 40 % faster to encode.
+    compressed at zlib level 1: about 9 % larger than at the default level 6, a third faster to
+    encode (``benchmarks/README.md``).
     """
     buf = io.BytesIO()
     fig.savefig(buf, format="png", pil_kwargs={"compress_level": 1})

@@ -13,7 +13,8 @@ Some parameter sets have no stable periodic response (parametric resonance, e.g.
 shows that message in place of the figure.
 
 The figures are views (:mod:`gearlib.figures.response_views`): built once per widget, their data
-replaced on every change, which halves the drawing time of an update (``benchmarks/README.md``).
+replaced on every change, which cuts the drawing time of an update by about a third
+(``benchmarks/README.md``).
 """
 
 from __future__ import annotations
