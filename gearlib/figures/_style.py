@@ -38,8 +38,16 @@ def new_axes(ax: Axes | None = None, *, figsize: tuple[float, float] = (7.0, 3.2
     return fig, ax
 
 
-def new_figure(nrows: int, ncols: int, *, figsize: tuple[float, float], **kw: Any) -> tuple[Figure, Any]:
-    """A fresh constrained-layout figure with a grid of axes."""
+def new_figure(
+    nrows: int, ncols: int, *, figsize: tuple[float, float], fig: Figure | None = None, **kw: Any
+) -> tuple[Figure, Any]:
+    """Return (figure, axes): a grid of axes in ``fig``, or in a fresh constrained-layout figure.
+
+    ``figsize`` sizes the fresh figure only; a given ``fig`` keeps its size and layout. ``kw`` goes
+    to ``subplots`` (``sharex``, ``squeeze``, ``width_ratios``, ...).
+    """
+    if fig is not None:
+        return fig, fig.subplots(nrows, ncols, **kw)
     return plt.subplots(nrows, ncols, figsize=figsize, layout="constrained", **kw)
 
 

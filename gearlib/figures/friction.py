@@ -139,10 +139,7 @@ def sliding_velocity_figure(p: GearParameters, n_periods: float = 1.0, fig: Figu
     vs = sliding_velocity(t, p)
     mu = friction_coefficients(t, p)
     _, in_contact = contact_positions(t, p)
-    if fig is None:
-        fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 5.0), sharex=True)
-    else:
-        a1, a2 = fig.subplots(2, 1, sharex=True)
+    fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 5.0), sharex=True, fig=fig)
     x, vs, mu = _break_at_periods(t, T, vs, np.where(in_contact, mu, np.nan))
     x = x / T
     for i in range(vs.shape[0]):
@@ -175,10 +172,7 @@ def friction_force_torque_figure(
     t, T = _time(p, n_periods)
     ff = friction_force(t, N, p)
     t_fp, t_fg = friction_torques(t, N, p)
-    if fig is None:
-        fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 5.2), sharex=True)
-    else:
-        a1, a2 = fig.subplots(2, 1, sharex=True)
+    fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 5.2), sharex=True, fig=fig)
     x = t / T
     a1.plot(x, ff, color=COLORS["with"], lw=2.0, label="$F_f$ on the pinion")
     a2.plot(x, t_fp, color=COLORS["pinion"], lw=2.0, label="$T_{fp}$ (pinion)")

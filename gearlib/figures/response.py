@@ -152,10 +152,7 @@ def _panel_grid(
     fig: Figure | None, n_rows: int, ncols: int, *, width: float, row_height: float, **share: Any
 ) -> tuple[Figure, NDArray[Any]]:
     """A grid of axes, one row per DOF: a fresh figure, or subplots of the given one."""
-    if fig is None:
-        fig, axes = new_figure(n_rows, ncols, figsize=(width, row_height * n_rows + 0.4), squeeze=False, **share)
-        return fig, axes
-    return fig, np.array(fig.subplots(n_rows, ncols, squeeze=False, **share))
+    return new_figure(n_rows, ncols, figsize=(width, row_height * n_rows + 0.4), fig=fig, squeeze=False, **share)
 
 
 def _case_grid(fig: Figure | None, n_rows: int) -> tuple[Figure, NDArray[Any]]:
@@ -364,10 +361,7 @@ def harmonic_bars_figure(
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     dofs, orders = _check_dofs(dofs), _check_orders(orders)
     gmf = gear_geometry(cases[0].params).gmf_hz
-    if fig is None:
-        fig, axes = new_figure(1, len(dofs), figsize=(4.6 * len(dofs), 3.6), squeeze=False)
-    else:
-        axes = np.array(fig.subplots(1, len(dofs), squeeze=False))
+    fig, axes = new_figure(1, len(dofs), figsize=(4.6 * len(dofs), 3.6), fig=fig, squeeze=False)
     k = np.arange(1, orders + 1)
     n_bars = 4 if paper else 2
     width = 0.8 / n_bars

@@ -237,10 +237,7 @@ def identification_figure(
     freqs = np.array([modal_analysis(p.replace(k_by=float(k))).frequencies_hz() for k in k_by])
     top = np.array([[modal_analysis(p.replace(k_bx=float(kx), k_by=float(ky))).frequencies_hz()[-1]
                      for kx in grid] for ky in grid])
-    if fig is None:
-        fig, (ax1, ax2) = new_figure(1, 2, figsize=(11.0, 4.4), width_ratios=(1.25, 1.0))
-    else:
-        ax1, ax2 = fig.subplots(1, 2, width_ratios=(1.25, 1.0))
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(11.0, 4.4), fig=fig, width_ratios=(1.25, 1.0))
     mode_colors = ["#1f77b4", "#9467bd", "#2ca02c", "#8c564b", "#e377c2"]
     for j in range(freqs.shape[1]):
         ax1.plot(k_by, freqs[:, j], color=mode_colors[j % 5], lw=1.6, label=f"mode {j + 1}")
@@ -298,10 +295,7 @@ def damping_assumption_figure(
     valid = ("equivalent-mass", "as-printed")
     if not forms or any(f not in valid for f in forms):
         raise ValueError(f"forms={forms!r} is invalid: valid values are {', '.join(valid)}")
-    if fig is None:
-        fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 3.8))
-    else:
-        ax1, ax2 = fig.subplots(1, 2)
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 3.8), fig=fig)
     form_colors = {"equivalent-mass": COLORS["pinion"], "as-printed": COLORS["gear"]}
     iy = DOF_NAMES.index("y_p")
     for form in forms:
@@ -354,10 +348,7 @@ def variant_response_figure(
     if not isinstance(without, SteadyState) or not isinstance(with_, SteadyState):
         raise ValueError("variant_response_figure needs two SteadyState results (without, with friction)")
     g = gear_geometry(without.params)
-    if fig is None:
-        fig, axes = new_figure(2, 2, figsize=(10.0, 5.4), width_ratios=(1.4, 1.0))
-    else:
-        axes = np.array(fig.subplots(2, 2, width_ratios=(1.4, 1.0)))
+    fig, axes = new_figure(2, 2, figsize=(10.0, 5.4), fig=fig, width_ratios=(1.4, 1.0))
     k = np.arange(1, 4)
     width = 0.2
     for row, dof in enumerate(("y_p", "x_p")):

@@ -90,10 +90,7 @@ def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", 
     dev = np.abs(a_all - ss.acceleration[:, None, :]).max(axis=2) / peak[:, None]  # (6, n_periods)
     dev_all = dev.max(axis=0)
 
-    if fig is None:
-        fig, (ax1, ax2) = new_figure(1, 2, figsize=(9.0, 3.4))
-    else:
-        ax1, ax2 = fig.subplots(1, 2)
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(9.0, 3.4), fig=fig)
     ax1.plot(ss.t / T, ss.acceleration[i], color=COLORS["with"], lw=1.6, label="periodic orbit")
     ax1.plot(ss.t / T, a_run[-1], "o", ms=3.5, mfc="none", color="k", label=f"time integration, period {n_periods}")
     ax1.set_xlabel(LABELS["t_T"])
@@ -192,11 +189,8 @@ def order_plot_figure(
         if d not in sweep.amplitudes:
             raise ValueError(f"dofs: {d!r} is not in the sweep (it holds {', '.join(sweep.amplitudes)})")
     n = len(dofs)
-    if fig is None:
-        fig, axes = new_figure(n, 1, figsize=(8.0, 1.0 + 2.4 * n), sharex=True, squeeze=False)
-        axes = axes[:, 0]
-    else:
-        axes = np.atleast_1d(fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0])
+    fig, axes = new_figure(n, 1, figsize=(8.0, 1.0 + 2.4 * n), fig=fig, sharex=True, squeeze=False)
+    axes = axes[:, 0]
     s = sweep.speeds_rpm
     lo, hi = float(s.min()), float(s.max())
     pad = 0.02 * (hi - lo) if hi > lo else max(1.0, 0.05 * lo)
