@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -25,7 +26,10 @@ from .geometry import gear_geometry
 from .modal import modal_analysis
 from .parameters import GearParameters
 
-__all__ = ["BearingFit", "highest_mode_bound_hz", "fit_bearing_stiffness", "eigenvalue_list_hz"]
+__all__ = [
+    "BearingFit", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
+    "eigenvalue_list_hz",
+]
 
 
 def highest_mode_bound_hz(p: GearParameters) -> float:
@@ -48,16 +52,29 @@ def eigenvalue_list_hz(p: GearParameters) -> NDArray[np.float64]:
     return np.sort(np.asarray(f))
 
 
+#: An identification fit whose objective lies within this fraction of its least value is as good as
+#: the least one: the stiffness ranges of :class:`BearingFit` span that valley.
+VALLEY_TOLERANCE = 0.01
+#: A fit whose residual norm is below this is exact (the targets are met); its minimiser is a point.
+EXACT_RESIDUAL = 1e-6
+
+
 @dataclass(frozen=True)
 class BearingFit:
     """Result of :func:`fit_bearing_stiffness`.
 
     Attributes
     ----------
-    k_bx, k_by : fitted bearing stiffnesses, N/m.
+    k_bx, k_by : one minimiser, N/m. When ``unique`` is False it is an arbitrary point of a valley
+        (which one depends on the solver's path, so on the machine): quote the ranges instead.
     mode_numbers : which modes (1-based, by frequency) were matched to ``targets_hz``.
     targets_hz, achieved_hz : the targets and what the fitted model gives, Hz.
-    max_relative_error : max |achieved / target - 1|.
+    max_relative_error : max |achieved / target - 1| at the minimiser.
+    residual_norm : the least value reached of the objective, sqrt(sum ln(achieved / target)^2).
+    unique : whether the minimiser is determined: an exact fit, or an inexact one whose Jacobian has
+        full rank (the objective curves up in every direction).
+    k_bx_range, k_by_range : smallest and largest stiffness, N/m, at which the objective can stay
+        within :data:`VALLEY_TOLERANCE` of its least value (``(k, k)`` for an exact fit).
     """
 
     k_bx: float
@@ -66,6 +83,10 @@ class BearingFit:
     targets_hz: tuple[float, float]
     achieved_hz: tuple[float, float]
     max_relative_error: float
+    residual_norm: float
+    unique: bool
+    k_bx_range: tuple[float, float]
+    k_by_range: tuple[float, float]
 
 
 def fit_bearing_stiffness(
@@ -85,6 +106,11 @@ def fit_bearing_stiffness(
     mode_numbers : 1-based mode numbers (sorted by frequency) to match, each in 1..5.
     equal : fit one stiffness for x and y (k_bx = k_by) instead of two.
     bounds : search range of each stiffness, N/m.
+
+    When the targets cannot be met, the least error is still determined but its minimiser may not
+    be: over a range of one stiffness the two matched modes may not depend on it at all. The result
+    then says so (``unique``) and gives the valley of stiffnesses within :data:`VALLEY_TOLERANCE` of
+    the least error.
     """
     from scipy.optimize import least_squares
 
@@ -92,15 +118,21 @@ def fit_bearing_stiffness(
         raise ValueError(f"mode_numbers={mode_numbers!r} is invalid: two integers in 1..5")
     if not all(math.isfinite(t) and t > 0 for t in targets_hz):
         raise ValueError(f"targets_hz={targets_hz!r} is invalid: two positive frequencies in Hz")
+    if not (0 < bounds[0] < bounds[1] and math.isfinite(bounds[1])):
+        raise ValueError(f"bounds={bounds!r} is invalid: 0 < lower < upper, N/m")
     lo, hi = math.log10(bounds[0]), math.log10(bounds[1])
     idx = [m - 1 for m in mode_numbers]
+    target = np.asarray(targets_hz, dtype=float)
+
+    def stiffness(x: NDArray[np.float64]) -> tuple[float, float]:
+        return (float(10 ** x[0]), float(10 ** x[0])) if equal else (float(10 ** x[0]), float(10 ** x[1]))
 
     def freqs(x: NDArray[np.float64]) -> NDArray[np.float64]:
-        kx, ky = (10 ** x[0], 10 ** x[0]) if equal else (10 ** x[0], 10 ** x[1])
-        return modal_analysis(p.replace(k_bx=float(kx), k_by=float(ky))).frequencies_hz()[idx]
+        kx, ky = stiffness(x)
+        return modal_analysis(p.replace(k_bx=kx, k_by=ky)).frequencies_hz()[idx]
 
     def residual(x: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.log(freqs(x) / np.asarray(targets_hz))
+        return np.log(freqs(x) / target)
 
     grid = np.linspace(lo + 0.5, hi - 0.5, 4)
     starts = [[a] for a in grid] if equal else [[a, b] for a in grid for b in grid]
@@ -111,13 +143,80 @@ def fit_bearing_stiffness(
             best = r
     assert best is not None
     x = best.x
-    kx, ky = (10 ** x[0], 10 ** x[0]) if equal else (10 ** x[0], 10 ** x[1])
+    kx, ky = stiffness(x)
     achieved = freqs(x)
+    norm = float(np.linalg.norm(residual(x)))
+    if norm < EXACT_RESIDUAL:
+        unique, kx_range, ky_range = True, (kx, kx), (ky, ky)
+    else:
+        unique = _full_rank(residual, x, lo, hi)
+        cost = lambda z: float(np.sum(residual(z) ** 2))  # noqa: E731
+        level = norm**2 * (1.0 + VALLEY_TOLERANCE)
+        if equal:
+            r = _valley_1d(lambda a: cost(np.array([a])), x[0], lo, hi, level)
+            kx_range = ky_range = (10 ** r[0], 10 ** r[1])
+        else:
+            rx = _valley_1d(lambda a: _profile(cost, a, 0, lo, hi), x[0], lo, hi, level)
+            ry = _valley_1d(lambda b: _profile(cost, b, 1, lo, hi), x[1], lo, hi, level)
+            kx_range, ky_range = (10 ** rx[0], 10 ** rx[1]), (10 ** ry[0], 10 ** ry[1])
     return BearingFit(
-        k_bx=float(kx),
-        k_by=float(ky),
+        k_bx=kx,
+        k_by=ky,
         mode_numbers=(mode_numbers[0], mode_numbers[1]),
         targets_hz=(float(targets_hz[0]), float(targets_hz[1])),
         achieved_hz=(float(achieved[0]), float(achieved[1])),
-        max_relative_error=float(np.max(np.abs(achieved / np.asarray(targets_hz) - 1.0))),
+        max_relative_error=float(np.max(np.abs(achieved / target - 1.0))),
+        residual_norm=norm,
+        unique=unique,
+        k_bx_range=(float(kx_range[0]), float(kx_range[1])),
+        k_by_range=(float(ky_range[0]), float(ky_range[1])),
     )
+
+
+def _full_rank(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x: NDArray[np.float64],
+               lo: float, hi: float, step: float = 1e-3) -> bool:
+    # Central differences in log10 k (one-sided at a bound); a stiffness the matched modes do not
+    # depend on gives a zero column, exactly, since those modes are then the same numbers.
+    cols = []
+    for i in range(x.size):
+        up, down = x.copy(), x.copy()
+        up[i], down[i] = min(x[i] + step, hi), max(x[i] - step, lo)
+        cols.append((residual(up) - residual(down)) / (up[i] - down[i]))
+    s = np.linalg.svd(np.column_stack(cols), compute_uv=False)
+    return bool(s[-1] > 1e-6 * max(s[0], 1e-300))
+
+
+def _profile(cost: Callable[[NDArray[np.float64]], float], value: float, axis: int, lo: float, hi: float) -> float:
+    """Least objective over the other stiffness with this one (log10 k) fixed."""
+    from scipy.optimize import minimize_scalar
+
+    def at(other: float) -> float:
+        z = np.empty(2)
+        z[axis], z[1 - axis] = value, other
+        return cost(z)
+
+    grid = np.linspace(lo, hi, 11)
+    j = int(np.argmin([at(b) for b in grid]))
+    a, b = grid[max(j - 1, 0)], grid[min(j + 1, grid.size - 1)]
+    r = minimize_scalar(at, bounds=(a, b), method="bounded", options={"xatol": 1e-5})
+    return float(min(r.fun, at(grid[j])))
+
+
+def _valley_1d(f: Callable[[float], float], x0: float, lo: float, hi: float, level: float,
+               step: float = 0.25) -> tuple[float, float]:
+    """Interval around x0 (log10 k) where f stays at or below ``level``, edges to 1e-4 decades."""
+    from scipy.optimize import brentq
+
+    edges = []
+    for direction, limit in ((-1.0, lo), (1.0, hi)):
+        inside = x0
+        while True:
+            trial = inside + direction * step
+            if (trial - limit) * direction >= 0:
+                edges.append(limit if f(limit) <= level else brentq(lambda a: f(a) - level, inside, limit, xtol=1e-4))
+                break
+            if f(trial) > level:
+                edges.append(brentq(lambda a: f(a) - level, inside, trial, xtol=1e-4))
+                break
+            inside = trial
+    return edges[0], edges[1]

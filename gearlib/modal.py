@@ -19,7 +19,10 @@ from .equations import DOF_NAMES
 from .parameters import GearParameters
 from .system import gear_system
 
-__all__ = ["Mode", "ModalAnalysis", "FrequencyResponse", "modal_analysis", "frequency_response"]
+__all__ = [
+    "Mode", "ModalAnalysis", "FrequencyResponse", "RESONANCE_TOLERANCE", "modal_analysis", "frequency_response",
+    "excited_states",
+]
 
 
 @dataclass(frozen=True)
@@ -110,6 +113,12 @@ def modal_analysis(p: GearParameters) -> ModalAnalysis:
     return ModalAnalysis(p, tuple(modes), tuple(sorted(reals)), coeffs[0], note)
 
 
+#: Relative distance |i omega - lambda| / |lambda| below which a frequency counts as sitting on an
+#: undamped natural frequency (the computed eigenvalues of an undamped system carry round-off of
+#: about 1e-13 relative; closer than this the response is not determined by the data).
+RESONANCE_TOLERANCE = 1e-9
+
+
 @dataclass(frozen=True)
 class FrequencyResponse:
     """Response of the mean system to a harmonic unit mesh force (per N of mesh excitation).
@@ -118,7 +127,8 @@ class FrequencyResponse:
     ----------
     frequency_hz : excitation frequencies, Hz.
     displacement, velocity, acceleration : complex, shape (6, n_f), in rad|m, rad/s|m/s and
-        rad/s^2|m/s^2 per N, in :data:`DOF_NAMES` order.
+        rad/s^2|m/s^2 per N, in :data:`DOF_NAMES` order. States the mesh force cannot reach (the x
+        motions of the friction-free mean system) respond with exactly zero.
     """
 
     params: GearParameters
@@ -128,20 +138,61 @@ class FrequencyResponse:
     acceleration: NDArray[np.complex128]
 
 
+def excited_states(A: NDArray[np.float64], B: NDArray[np.float64]) -> NDArray[np.intp]:
+    """Indices of the states that an input B reaches through z' = A z + B u (structurally).
+
+    A state is reached if B drives it or a reached state does (A[j, i] != 0). The derivation leaves
+    exact zeros where no physics couples two states, so this is exact, not a tolerance: without
+    friction the x motions are not reached by the mesh force.
+    """
+    reached = B != 0
+    while True:
+        grown = reached | np.any(A[:, reached] != 0, axis=1)
+        if np.array_equal(grown, reached):
+            return np.flatnonzero(reached)
+        reached = grown
+
+
 def frequency_response(p: GearParameters, frequency_hz: ArrayLike) -> FrequencyResponse:
     """Frequency response functions for the paper's Figs. 5 (velocity) and 6 (acceleration).
 
     The excitation is a harmonic force acting along the line of action between the teeth (the
-    equivalent of a mesh-stiffness or transmission-error excitation K_m e(t)).
+    equivalent of a mesh-stiffness or transmission-error excitation K_m e(t)). The response is
+    (i omega I - A)^-1 B on the states the force reaches (:func:`excited_states`); the others stay 0.
+
+    Raises
+    ------
+    ValueError
+        If a frequency is not positive and finite, or lies on an undamped natural frequency of a mode
+        the force excites (within :data:`RESONANCE_TOLERANCE`): the response is unbounded there.
     """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise ValueError("frequency_hz must be positive finite frequencies (Hz)")
     sys_ = gear_system(p)
-    A = sys_.state_matrix(sys_.mean_coefficients(), reduced=True)
-    B = sys_.mesh_excitation()
+    A_all = sys_.state_matrix(sys_.mean_coefficients(), reduced=True)
+    B_all = sys_.mesh_excitation()
+    idx = excited_states(A_all, B_all)
+    A, B = A_all[np.ix_(idx, idx)], B_all[idx]
     w = 2 * math.pi * f
-    eye = np.eye(A.shape[0])
-    Z = np.linalg.solve(1j * w[:, None, None] * eye[None] - A[None], np.broadcast_to(B, (f.size, B.size))[..., None])
-    vel = Z[:, 5:, 0].T
+    _check_off_resonance(np.linalg.eigvals(A), w)
+    eye = np.eye(idx.size)
+    Z_reached = np.linalg.solve(1j * w[:, None, None] * eye[None] - A[None], np.broadcast_to(B, (f.size, idx.size))[..., None])
+    Z = np.zeros((f.size, A_all.shape[0]), dtype=complex)
+    Z[:, idx] = Z_reached[..., 0]
+    vel = Z[:, 5:].T
     return FrequencyResponse(p, f, vel / (1j * w), vel, vel * (1j * w))
+
+
+def _check_off_resonance(eigenvalues: NDArray[np.complex128], w: NDArray[np.float64]) -> None:
+    scale = np.maximum(np.abs(eigenvalues), 1.0)
+    gap = np.abs(1j * w[:, None] - eigenvalues[None, :]) / scale[None, :]
+    hit = np.argwhere(gap <= RESONANCE_TOLERANCE)
+    if hit.size:
+        i, k = hit[0]
+        lam = eigenvalues[k]
+        raise ValueError(
+            f"frequency_hz={w[i] / (2 * math.pi):.6g} is an undamped natural frequency of the mean system "
+            f"(eigenvalue {lam.real:.3g}{lam.imag:+.6g}j 1/s, damping ratio 0): the response is unbounded there; "
+            "choose frequencies off the natural frequencies or set zeta_mesh or zeta_bearing > 0"
+        )

@@ -61,3 +61,60 @@ def test_frequency_response_peaks_near_modes(params):
     assert min(abs(f[i] - m.frequency_hz) for m in ma.modes) < 150.0
     with pytest.raises(ValueError, match="frequency_hz"):
         frequency_response(params, [-1.0])
+
+
+def _hand_built_receptance(p: GearParameters, f_hz: np.ndarray) -> np.ndarray:
+    """Velocity per N of mesh force from (K - w^2 M + i w C)^-1, assembled here from the free bodies
+    in the six absolute coordinates (not from the reduced first-order form the library solves)."""
+    from gearlib.mesh import mean_mesh_stiffness, mesh_damping_coefficient
+    from gearlib.system import bearing_damping
+
+    g = gear_system(p).geometry
+    km = mean_mesh_stiffness(p)
+    cm = float(mesh_damping_coefficient(km, p))
+    cb = bearing_damping(p)
+    w_mesh = np.array([g.r_bp, -g.r_bg, 1.0, -1.0, 0.0, 0.0])  # d(delta)/dq
+    M = np.diag([g.I_p, g.I_g, p.m_p, p.m_g, p.m_p, p.m_g])
+    K = km * np.outer(w_mesh, w_mesh) + np.diag([0.0, 0.0, p.k_by, p.k_by, p.k_bx, p.k_bx])
+    C = cm * np.outer(w_mesh, w_mesh) + np.diag([p.k_fb, 0.0, cb["c_yp"], cb["c_yg"], cb["c_xp"], cb["c_xg"]])
+    # Without friction x does not couple to the mesh: solve the theta/y block, x stays at rest.
+    b = slice(0, 4)
+    out = np.zeros((6, len(f_hz)), dtype=complex)
+    for i, w in enumerate(2 * math.pi * np.asarray(f_hz)):
+        D = K[b, b] - w**2 * M[b, b] + 1j * w * C[b, b]
+        out[b, i] = 1j * w * np.linalg.solve(D, -w_mesh[b])  # a unit mesh force pushes delta back
+    return out
+
+
+@pytest.mark.parametrize("changes", [{}, {"k_bx": 1e8, "k_by": 2e8, "zeta_mesh": 0.02}, {"damping_form": "as-printed"}])
+def test_frequency_response_equals_hand_built_receptance(params, changes):
+    p = params.replace(**changes)
+    f = np.array([150.0, 921.5, 1435.5, 2871.0, 3900.0])
+    fr = frequency_response(p, f)
+    np.testing.assert_allclose(fr.velocity, _hand_built_receptance(p, f), rtol=1e-8, atol=0.0)
+
+
+def test_frequency_response_on_an_undamped_resonance_is_an_error():
+    p = GearParameters(zeta_mesh=0.0, zeta_bearing=0.0, k_fb=0.0)  # k_fb > 0 would damp the rotation
+    excited = [m for m in modal_analysis(p).modes if not m.dominant_dof.startswith("x")]
+    for m in excited:
+        with pytest.raises(ValueError, match="undamped natural frequency") as info:
+            frequency_response(p, [100.0, m.frequency_hz])
+        assert "zeta_mesh" in str(info.value)
+    # just off the resonance the response is finite and large
+    f_top = excited[-1].frequency_hz
+    near = frequency_response(p, [f_top * (1 + 1e-6)])
+    assert np.all(np.isfinite(near.velocity)) and np.abs(near.velocity[2, 0]) > 1e3 * np.abs(
+        frequency_response(p, [0.5 * f_top]).velocity[2, 0])
+
+
+def test_unexcited_undamped_modes_leave_the_response_defined():
+    # zeta_bearing = 0 leaves the x modes undamped, but the mesh force does not reach them: at their
+    # natural frequency the response is finite and the x motions are exactly zero.
+    p = GearParameters(zeta_bearing=0.0)
+    fx = [m.frequency_hz for m in modal_analysis(p).modes if m.dominant_dof.startswith("x")]
+    assert len(fx) == 2
+    fr = frequency_response(p, fx)
+    assert np.all(np.isfinite(fr.velocity))
+    assert np.all(fr.velocity[4:] == 0)
+    np.testing.assert_allclose(fr.velocity, _hand_built_receptance(p, np.array(fx)), rtol=1e-8)

@@ -37,6 +37,9 @@ _DOF_COLORS = {
     "theta_p": COLORS["pinion"], "theta_g": COLORS["gear"], "y_p": COLORS["pinion"], "y_g": COLORS["gear"],
     "x_p": COLORS["without"], "x_g": COLORS["with"],
 }
+#: Damping ratio at or below which a mode counts as undamped (its peak is unbounded).
+_UNDAMPED = 1e-6
+
 _UNITS = {  # (translation unit, rotation unit) per N of mesh force
     "displacement": ("m/N", "rad/N"),
     "velocity": ("m/(s N)", "rad/(s N)"),
@@ -123,7 +126,12 @@ def frequency_response_figure(
     ma = modal_analysis(p)
     if frequency_hz is None:
         grid = np.linspace(10.0, 4000.0, 800)
-        inside = [m.frequency_hz for m in ma.modes if grid[0] < m.frequency_hz < grid[-1]]
+        # Damped peaks are resolved by adding the natural frequencies to the grid; an undamped mode
+        # has no finite peak, so its frequency (and any grid point on it) is left out instead.
+        undamped = np.array([m.frequency_hz for m in ma.modes if m.damping_ratio <= _UNDAMPED])
+        if undamped.size:
+            grid = grid[np.all(np.abs(grid[:, None] / undamped[None, :] - 1.0) > _UNDAMPED, axis=1)]
+        inside = [m.frequency_hz for m in ma.modes if grid[0] < m.frequency_hz < grid[-1] and m.damping_ratio > _UNDAMPED]
         f = np.unique(np.concatenate([grid, inside]))
     else:
         f = np.asarray(frequency_hz, dtype=float)
