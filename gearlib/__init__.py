@@ -40,7 +40,7 @@ _LAZY = {
     "harmonic_amplitudes": "spectra",
     "peak_amplitude": "spectra",
     "scorecard": "scorecard",
-    "PAPER": "scorecard",
+    "PAPER": "paper",
 }
 
 __all__ = [

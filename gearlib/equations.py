@@ -58,6 +58,9 @@ class SymbolicModel:
     mesh_force_row_reduced, mesh_force_row_full : row vectors with N = row . z for each state.
     excitation_reduced : input vector of a unit mesh force (e.g. K_m times a transmission error) in
         the reduced first-order form: z' = A z + excitation_reduced F(t).
+    friction_power_factor : power of the friction loads on the nominal rotation per newton of mesh
+        force, W/N: the friction terms of the six equations times the nominal rates (omega_p, omega_g,
+        0, 0, 0, 0), divided by N.
     """
 
     t: Any
@@ -81,6 +84,7 @@ class SymbolicModel:
     mesh_force_row_reduced: Any
     mesh_force_row_full: Any
     excitation_reduced: Any
+    friction_power_factor: Any
 
 
 @lru_cache(maxsize=1)
@@ -119,6 +123,16 @@ def derive_equations() -> SymbolicModel:
         sp.Eq(m_p * d(d(x_p)), F_f - c_xp * d(x_p) - k_xp * x_p),
         sp.Eq(m_g * d(d(x_g)), -F_f - c_xg * d(x_g) - k_xg * x_g),
     )
+
+    # Friction power on the nominal motion: the friction part of each right-hand side (what vanishes
+    # with mu = a_p = a_g = 0) times the nominal rate of its coordinate.
+    omega_g_nominal = omega_p * r_bp / r_bg
+    friction_free = {mu: 0, a_p: 0, a_g: 0}
+    nominal_rates = (omega_p, omega_g_nominal, 0, 0, 0, 0)
+    friction_power = sum(sp.expand(e.rhs - e.rhs.subs(friction_free)) * v for e, v in zip(eqs, nominal_rates))
+    friction_power_factor = sp.factor(sp.cancel(sp.expand(friction_power) / N))
+    if friction_power_factor.has(t):
+        raise RuntimeError("friction power is not proportional to the mesh force")
 
     # Deviation from the nominal rotation, with the nominal speed ratio r_bp omega_p = r_bg omega_g.
     phi_p, phi_g = sp.Function("phi_p", real=True)(t), sp.Function("phi_g", real=True)(t)
@@ -194,6 +208,7 @@ def derive_equations() -> SymbolicModel:
         mesh_force_row_reduced=mesh_row,
         mesh_force_row_full=mesh_row_full,
         excitation_reduced=excitation,
+        friction_power_factor=friction_power_factor,
     )
 
 

@@ -165,7 +165,12 @@ def gear_torque_sign(p: GearParameters) -> float:
 
 
 def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Power of the friction torques on the nominal rotation, W (<= 0 for the dissipative sign)."""
-    g = gear_geometry(p)
-    t_fp, t_fg = friction_torques(t, mesh_force, p)
-    return -t_fp * g.omega_p + gear_torque_sign(p) * t_fg * g.omega_g
+    """Power of the friction loads on the nominal rotation, W (<= 0 for the dissipative sign).
+
+    Computed from the equations of motion as derived (:mod:`gearlib.equations`: the friction terms
+    times the nominal rates), so it tests the signs the model actually uses; the first call runs the
+    SymPy derivation (about a second).
+    """
+    from .system import friction_power_on_nominal_motion
+
+    return friction_power_on_nominal_motion(t, mesh_force, p)

@@ -21,12 +21,10 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 
+from .paper import PRINTED_CONTACT_RATIO
 from .parameters import GearParameters
 
 __all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "PRINTED_CONTACT_RATIO"]
-
-#: Contact ratio printed in Table 1 of the paper (our derived value is used by the model).
-PRINTED_CONTACT_RATIO = 1.7822
 
 
 def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
@@ -68,7 +66,7 @@ class Geometry:
     path_length : length AB of the path of contact.
     pitch_arm_p : pinion arm at the pitch point, r_p sin(alpha).
     contact_ratio : AB / p_b, derived (the model uses this one).
-    contact_ratio_printed : 1.7822, Table 1 (reported for comparison only).
+    contact_ratio_printed : the value printed in Table 1 (:data:`gearlib.paper.PRINTED_CONTACT_RATIO`; for comparison only).
     omega_p, omega_g : nominal angular speeds.
     n_g_rpm : nominal gear speed, rev/min.
     pinion_shaft_hz, gear_shaft_hz : shaft rotation frequencies.

@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 
 from .geometry import gear_geometry
 from .modal import modal_analysis
+from .paper import PAPER_FREQUENCIES_HZ
 from .parameters import GearParameters
 
 __all__ = [
@@ -91,7 +92,7 @@ class BearingFit:
 
 def fit_bearing_stiffness(
     p: GearParameters,
-    targets_hz: tuple[float, float] = (921.5, 1255.0),
+    targets_hz: tuple[float, float] = PAPER_FREQUENCIES_HZ,
     mode_numbers: tuple[int, int] = (1, 3),
     *,
     equal: bool = False,

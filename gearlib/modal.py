@@ -79,8 +79,7 @@ def modal_analysis(p: GearParameters) -> ModalAnalysis:
     coeffs = sys_.mean_coefficients()
     A = sys_.state_matrix(coeffs, reduced=True)
     lam, vec = np.linalg.eig(A)
-    g = sys_.geometry
-    masses = np.array([g.I_p, g.I_g, p.m_p, p.m_g, p.m_p, p.m_g])
+    masses = np.diag(sys_.mass_matrix())  # kinetic energy T = v^H M v / 2, M diagonal (tested)
     scale = max(np.abs(lam).max(), 1.0)
     modes, reals = [], []
     for i in range(lam.size):

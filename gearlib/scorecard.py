@@ -1,7 +1,7 @@
 """The numbers the paper reports, and ours for the same quantities.
 
-:data:`PAPER` is the one place the paper's reported values live (Hamad, Brethee & Ibrahim 2021,
-Sections 3.1-3.2 and Table 1). :func:`scorecard` computes our values from the model at run time.
+:data:`PAPER` (re-exported from :mod:`gearlib.paper`, the one place the paper's reported values live)
+is compared with our values, which :func:`scorecard` computes from the model at run time.
 """
 
 from __future__ import annotations
@@ -13,53 +13,36 @@ from typing import Any
 from .geometry import gear_geometry
 from .identification import eigenvalue_list_hz, highest_mode_bound_hz
 from .modal import modal_analysis
+from .paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
 from .parameters import GearParameters
 from .periodic import periodic_steady_state
 
 __all__ = ["PAPER", "FIGURES", "ScoreRow", "score_rows", "verdict", "scorecard"]
 
-#: Values reported by the paper. Amplitudes carry no unit in the paper (their size suggests m/s^2).
-PAPER: dict[str, Any] = {
-    "contact_ratio": 1.7822,
-    "gear_speed_rpm": 1832.6,
-    "mode_1_hz": 921.5,
-    "mode_5_hz": 1255.0,
-    "without_friction": {
-        "y_p": {"peak": 819.0, "harmonics": [326.0, 528.0, 24.0]},
-        "x_p": {"peak": 0.0, "harmonics": [0.0, 0.0, 0.0]},
-    },
-    "with_friction": {
-        # "more than two times" the frictionless Y amplitude: 2 x 819 is a lower bound.
-        "y_p": {"peak": 2 * 819.0, "harmonics": [527.0, 1060.0, 937.0]},
-        "x_p": {"peak": 490.0, "harmonics": [357.0, 171.0, 51.0]},
-    },
-}
-
-
 #: Every figure of the paper: which chapter regenerates it, and whether its shape matches.
 FIGURES: list[dict[str, str]] = [
-    {"figure": "2", "shows": "mesh stiffness over mesh periods", "chapter": "mesh_stiffness",
+    {"figure": "2", "shows": PAPER_FIGURES["2"], "chapter": "mesh_stiffness",
      "shape": "matches", "reason": "rectangular wave, 2 k_pair for (eps - 1) of each period (tested)"},
-    {"figure": "3a", "shows": "friction force over a mesh period", "chapter": "friction",
+    {"figure": "3a", "shows": PAPER_FIGURES["3a"], "chapter": "friction",
      "shape": "matches", "reason": "zero at the pitch point with a sign change (tested); zero in double "
      "contact under equal load sharing"},
-    {"figure": "3b", "shows": "friction torque over a mesh period", "chapter": "friction",
+    {"figure": "3b", "shows": PAPER_FIGURES["3b"], "chapter": "friction",
      "shape": "matches", "reason": "sign change at the pitch point (tested)"},
-    {"figure": "5", "shows": "velocity response to mesh excitation (linear)", "chapter": "linear_modes",
+    {"figure": "5", "shows": PAPER_FIGURES["5"], "chapter": "linear_modes",
      "shape": "qualitative", "reason": "peaks at our modes; 921.5 Hz reproduced, the 5th mode is not "
      "(bound)"},
-    {"figure": "6", "shows": "acceleration response to mesh excitation (linear)", "chapter": "linear_modes",
+    {"figure": "6", "shows": PAPER_FIGURES["6"], "chapter": "linear_modes",
      "shape": "qualitative", "reason": "as Fig. 5"},
-    {"figure": "7", "shows": "time response without friction, pinion Y and X", "chapter": "time_response",
+    {"figure": "7", "shows": PAPER_FIGURES["7"], "chapter": "time_response",
      "shape": "qualitative", "reason": "periodic at GMF, X exactly zero (tested); amplitude depends on the "
      "unreported damping"},
-    {"figure": "8", "shows": "time response with friction, pinion Y and X", "chapter": "time_response",
+    {"figure": "8", "shows": PAPER_FIGURES["8"], "chapter": "time_response",
      "shape": "not reproduced", "reason": "friction barely changes Y in our model; X is nonzero but small"},
-    {"figure": "9", "shows": "spectra without friction", "chapter": "spectra",
+    {"figure": "9", "shows": PAPER_FIGURES["9"], "chapter": "spectra",
      "shape": "qualitative", "reason": "lines at k GMF only (mesh-periodic steady state); X zero"},
-    {"figure": "10", "shows": "spectra with friction", "chapter": "spectra",
+    {"figure": "10", "shows": PAPER_FIGURES["10"], "chapter": "spectra",
      "shape": "not reproduced", "reason": "harmonics in Y do not grow with friction"},
-    {"figure": "11", "shows": "harmonic amplitudes with and without friction", "chapter": "spectra",
+    {"figure": "11", "shows": PAPER_FIGURES["11"], "chapter": "spectra",
      "shape": "not reproduced", "reason": "see the harmonic rows of the scorecard"},
 ]
 
@@ -135,7 +118,8 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     effect_reason = (f"friction changes our Y peak by {100 * (y1['peak'] / y0['peak'] - 1):+.1f} %: the pairs' "
                      "friction forces cancel in double contact; no tested variant gives the paper's effect")
     add("Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"], amp_reason)
-    add("Y amplitude ratio, with / without friction (paper: more than 2)", 2.0, y1["peak"] / y0["peak"],
+    add(f"Y amplitude ratio, with / without friction (paper: more than {FRICTION_PEAK_FACTOR:g})", FRICTION_PEAK_FACTOR,
+        y1["peak"] / y0["peak"],
         effect_reason, paper_base=1.0, ours_base=1.0)
     add("X amplitude without friction", 0.0, x0["peak"], "X is driven only by friction: exactly zero (tested)")
     add("X amplitude with friction", PAPER["with_friction"]["x_p"]["peak"], x1["peak"],

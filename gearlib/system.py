@@ -24,7 +24,9 @@ from .geometry import Geometry, gear_geometry
 from .mesh import MeshSegment, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, mesh_stiffness
 from .parameters import GearParameters
 
-__all__ = ["GearSystem", "SegmentMatrices", "gear_system", "bearing_damping", "parameter_values"]
+__all__ = [
+    "GearSystem", "SegmentMatrices", "gear_system", "bearing_damping", "parameter_values", "friction_power_on_nominal_motion",
+]
 
 
 def bearing_damping(p: GearParameters) -> dict[str, float]:
@@ -59,6 +61,8 @@ class _NumericFunctions:
     mesh_row_reduced: Callable[..., NDArray[np.float64]]
     mesh_row_full: Callable[..., NDArray[np.float64]]
     excitation_reduced: Callable[..., NDArray[np.float64]]
+    mass_matrix: Callable[..., NDArray[np.float64]]
+    friction_power_factor: Callable[..., NDArray[np.float64]]
 
 
 @lru_cache(maxsize=1)
@@ -81,6 +85,8 @@ def _numeric_functions() -> _NumericFunctions:
         mesh_row_reduced=fn(sm.mesh_force_row_reduced),
         mesh_row_full=fn(sm.mesh_force_row_full),
         excitation_reduced=fn(sm.excitation_reduced),
+        mass_matrix=fn(sm.M),
+        friction_power_factor=fn(sm.friction_power_factor),
     )
 
 
@@ -174,6 +180,11 @@ class GearSystem:
         fn = _numeric_functions().excitation_reduced
         return np.asarray(fn(*parameter_values(self.params), *(0.0,) * 5), dtype=float).ravel()
 
+    def mass_matrix(self) -> NDArray[np.float64]:
+        """Mass matrix M of M q'' + C q' + K q = f (kg, kg m^2), in :data:`~gearlib.equations.DOF_NAMES` order."""
+        fn = _numeric_functions().mass_matrix
+        return np.asarray(fn(*parameter_values(self.params), *(0.0,) * 5), dtype=float)
+
     def segment_at(self, t: float, reduced: bool = True) -> tuple[SegmentMatrices, float]:
         """Segment matrices and time within the mesh period for an absolute time ``t`` (s).
 
@@ -213,3 +224,17 @@ def gear_system(p: GearParameters) -> GearSystem:
     shell = GearSystem(p, gear_geometry(p), ())
     red = tuple(_segment_matrices(shell, s, True) for s in mesh_segments(p))
     return GearSystem(p, shell.geometry, red)
+
+
+def friction_power_on_nominal_motion(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Power of the friction loads on the nominal rotation, W, from the derived equations of motion.
+
+    :attr:`SymbolicModel.friction_power_factor` evaluated with the friction factors at ``t`` (s),
+    times the mesh force (N). Public as :func:`gearlib.friction.friction_power`.
+    """
+    ff = friction_factors(t, p)
+    n = np.asarray(mesh_force, dtype=float)
+    zero = np.zeros_like(ff.arm_p)
+    fn = _numeric_functions().friction_power_factor
+    factor = np.asarray(fn(*parameter_values(p), zero, zero, ff.mu, ff.arm_p, ff.arm_g), dtype=float)
+    return np.broadcast_to(factor, np.broadcast(ff.arm_p, n).shape) * n

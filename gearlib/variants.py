@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from .geometry import gear_geometry
+from .paper import FRICTION_PEAK_FACTOR, PAPER
 from .parameters import GearParameters
 from .periodic import periodic_steady_state
 
@@ -89,8 +90,6 @@ def friction_variant_study(
     p: GearParameters | None = None, names: tuple[str, ...] | None = None
 ) -> list[VariantResult]:
     """Run each variant (default: all of :data:`VARIANTS`) with mu0 = 0 and with ``p.mu0``."""
-    from .scorecard import PAPER
-
     p = GearParameters() if p is None else p
     names = tuple(VARIANTS) if names is None else names
     out = []
@@ -104,7 +103,7 @@ def friction_variant_study(
         ratio = with_["y_peak"] / without["y_peak"]
         x_paper = PAPER["with_friction"]["x_p"]["harmonics"][0]
         pattern = (
-            ratio >= 2.0
+            ratio >= FRICTION_PEAK_FACTOR
             and with_["y"][2] >= 10.0 * without["y"][2]
             and x_paper / 3.0 <= with_["x"][0] <= 3.0 * x_paper
         )

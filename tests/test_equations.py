@@ -91,3 +91,40 @@ def test_parameter_values_order_matches_symbols(params, sm):
     g = gear_geometry(params)
     assert vals["I_p"] == g.I_p and vals["r_bg"] == g.r_bg and vals["k_yp"] == params.k_by
     assert vals["T_p0"] == params.T_p and vals["sigma"] == 1.0
+
+
+@pytest.mark.parametrize("sharing", ["equal", "full-load", "single-pair"])
+def test_friction_power_from_the_derivation_is_force_times_sliding_speed(sharing):
+    # Independent of the equations: a Coulomb force mu0 N_i opposing a sliding speed |V_s,i|
+    # dissipates mu0 N_i |V_s,i| at each contact. The derived friction loads on the nominal rotation
+    # must give exactly that, and never a positive power.
+    from gearlib import contact_positions, friction_power, sliding_velocity
+
+    p = GearParameters(friction_load_sharing=sharing)
+    g = gear_geometry(p)
+    t = np.linspace(0.0, 2 * g.mesh_period, 4001)
+    N = p.T_g / g.r_bg
+    _, in_contact = contact_positions(t, p)
+    n = in_contact.sum(axis=0)
+    share = {"equal": in_contact / n, "full-load": in_contact * 1.0,
+             "single-pair": np.vstack([in_contact[0], np.zeros_like(in_contact[1])]) * 1.0}[sharing]
+    vs = np.nan_to_num(np.abs(sliding_velocity(t, p)))
+    expected = -(p.mu0 * N * share * vs).sum(axis=0)
+    np.testing.assert_allclose(friction_power(t, N, p), expected, rtol=1e-12, atol=1e-9)
+    assert friction_power(t, N, p).max() <= 1e-9
+
+
+def test_printed_friction_sign_adds_power():
+    from gearlib import friction_power
+
+    p = GearParameters(friction_torque_sign="as-printed")
+    g = gear_geometry(p)
+    t = np.linspace(0.0, g.mesh_period, 2001)
+    assert friction_power(t, p.T_g / g.r_bg, p).max() > 1.0  # W: Eq. (14) as printed feeds energy in
+
+
+def test_mass_matrix_of_the_numeric_model_is_solid_discs_of_table_1(params):
+    # Table 1: pinion 0.9 kg, r = 40.1 mm; gear 0.58 kg, r = 32.5 mm; solid discs I = m r^2 / 2.
+    M = gear_system(params).mass_matrix()
+    expected = np.diag([0.9 * 0.0401**2 / 2, 0.58 * 0.0325**2 / 2, 0.9, 0.58, 0.9, 0.58])
+    np.testing.assert_allclose(M, expected, rtol=1e-12, atol=0.0)

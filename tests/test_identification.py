@@ -6,7 +6,7 @@ import pytest
 from gearlib import GearParameters
 from gearlib.identification import VALLEY_TOLERANCE, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
 from gearlib.modal import modal_analysis
-from gearlib.scorecard import PAPER
+from gearlib.paper import PAPER
 
 
 def test_bound_holds_for_any_bearing_stiffness():

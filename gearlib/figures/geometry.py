@@ -19,6 +19,7 @@ from matplotlib.patches import Circle, Rectangle
 from ..geometry import gear_geometry
 from ..mesh import contact_positions
 from ..friction import friction_arms
+from ..paper import PAPER
 from ..parameters import GearParameters
 from ._style import COLORS, new_axes, new_figure
 
@@ -38,7 +39,6 @@ def parameter_table(p: GearParameters) -> str:
     speed is the model's (base-radius kinematics); Table 1's printed value is shown next to it, as is
     the printed contact ratio next to the derived one.
     """
-    from ..scorecard import PAPER  # the paper's printed values (imported here: it pulls in the solvers)
 
     g = gear_geometry(p)
     lines = [

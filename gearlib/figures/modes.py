@@ -23,7 +23,7 @@ from ..equations import DOF_NAMES
 from ..geometry import gear_geometry
 from ..modal import ModalAnalysis, frequency_response, modal_analysis
 from ..parameters import GearParameters
-from ..scorecard import PAPER
+from ..paper import PAPER
 from ._style import COLORS, LABELS, new_axes
 
 __all__ = ["modal_table", "frequency_response_figure", "modes_vs_bearing_stiffness_figure"]

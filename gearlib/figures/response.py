@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from ..equations import DOF_NAMES
 from ..geometry import gear_geometry
 from ..periodic import SteadyState
-from ..scorecard import PAPER
+from ..paper import PAPER
 from ..simulation import TimeResponse
 from ..spectra import amplitude_spectrum, harmonic_amplitudes
 from ._style import COLORS, LABELS, new_axes, new_figure

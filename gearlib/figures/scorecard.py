@@ -30,7 +30,8 @@ from ..identification import highest_mode_bound_hz
 from ..modal import modal_analysis
 from ..parameters import GearParameters
 from ..periodic import ParametricInstabilityError, SteadyState, periodic_steady_state
-from ..scorecard import FIGURES, PAPER, ScoreRow
+from ..paper import PAPER
+from ..scorecard import FIGURES, ScoreRow
 from ._style import COLORS, LABELS, new_axes, new_figure
 
 __all__ = [
