@@ -16,7 +16,7 @@ PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 HTML := _build/html
 
-.PHONY: book test test-unit test-notebooks test-book test-browser build-book vendor chromium \
+.PHONY: book test test-unit test-oldest test-notebooks test-book test-browser build-book vendor chromium \
         placeholders open lab notebooks bench scorecard clean
 
 $(STAMP): pyproject.toml requirements/lock.txt
@@ -42,15 +42,33 @@ build-book: $(STAMP) vendor
 	$(VENV)/bin/jupyter-book build --all . -W -n --keep-going || exit 1; \
 	echo "book build: $$(( $$(date +%s) - start )) s"
 
-test: $(STAMP) test-unit test-notebooks test-book
+test: $(STAMP) test-unit test-oldest test-notebooks test-book
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q tests --ignore=tests/test_book_browser.py
 
-# Every stored notebook output must be reproduced by a fresh run (cells tagged
-# nbval-ignore-output excepted). book/ is given explicitly; _build is never collected.
+# The oldest stack pyproject.toml's lower bounds admit (requirements/oldest.txt): Python 3.12 with the
+# numerics of the in-browser Pyodide 0.27 stack (numpy 2.0.2, scipy 1.14.1, matplotlib 3.8.4,
+# sympy 1.13.3). The unit tests run there too, so a lower bound that is false fails the tests.
+OLDEST_VENV := .venv-oldest
+OLDEST_STAMP := $(OLDEST_VENV)/.installed
+$(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
+	rm -rf $(OLDEST_VENV)
+	"$$(scripts/find_python.sh 3.12)" -m venv $(OLDEST_VENV)
+	$(OLDEST_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(OLDEST_VENV)/bin/python -m pip install --quiet --only-binary=:all: -r requirements/oldest.txt
+	$(OLDEST_VENV)/bin/python -m pip install --quiet --no-deps -e .
+	$(OLDEST_VENV)/bin/python -m pip check
+	touch $@
+
+test-oldest: $(OLDEST_STAMP)
+	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/test_book_browser.py
+
+# Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
+# (tests/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
+# its reason in the cell's metadata. book/ is given explicitly; _build is never collected.
 test-notebooks: $(STAMP)
-	$(PY) -m pytest -q -p no:cacheprovider --nbval book/ \
+	$(PY) -m pytest -q -p no:cacheprovider -p tests.nbval_numbers --nbval book/ \
 	    --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
@@ -84,4 +102,4 @@ lab: $(STAMP)
 	$(VENV)/bin/jupyter lab book/
 
 clean:
-	rm -rf _build .pytest_cache book/_static_vendor
+	rm -rf _build .pytest_cache book/_static_vendor $(OLDEST_VENV)

@@ -139,7 +139,9 @@ def fit_bearing_stiffness(
     starts = [[a] for a in grid] if equal else [[a, b] for a in grid for b in grid]
     best = None
     for x0 in starts:
-        r = least_squares(residual, x0, bounds=([lo] * len(x0), [hi] * len(x0)))
+        # Tight tolerances: an exact fit then converges to round-off, so its digits do not depend on
+        # the path the solver took.
+        r = least_squares(residual, x0, bounds=([lo] * len(x0), [hi] * len(x0)), xtol=1e-12, ftol=1e-12, gtol=1e-12)
         if best is None or r.cost < best.cost:
             best = r
     assert best is not None
@@ -199,13 +201,13 @@ def _profile(cost: Callable[[NDArray[np.float64]], float], value: float, axis: i
     grid = np.linspace(lo, hi, 11)
     j = int(np.argmin([at(b) for b in grid]))
     a, b = grid[max(j - 1, 0)], grid[min(j + 1, grid.size - 1)]
-    r = minimize_scalar(at, bounds=(a, b), method="bounded", options={"xatol": 1e-5})
+    r = minimize_scalar(at, bounds=(a, b), method="bounded", options={"xatol": 1e-7})
     return float(min(r.fun, at(grid[j])))
 
 
 def _valley_1d(f: Callable[[float], float], x0: float, lo: float, hi: float, level: float,
                step: float = 0.25) -> tuple[float, float]:
-    """Interval around x0 (log10 k) where f stays at or below ``level``, edges to 1e-4 decades."""
+    """Interval around x0 (log10 k) where f stays at or below ``level``, edges to 1e-7 decades."""
     from scipy.optimize import brentq
 
     edges = []
@@ -214,10 +216,10 @@ def _valley_1d(f: Callable[[float], float], x0: float, lo: float, hi: float, lev
         while True:
             trial = inside + direction * step
             if (trial - limit) * direction >= 0:
-                edges.append(limit if f(limit) <= level else brentq(lambda a: f(a) - level, inside, limit, xtol=1e-4))
+                edges.append(limit if f(limit) <= level else brentq(lambda a: f(a) - level, inside, limit, xtol=1e-7))
                 break
             if f(trial) > level:
-                edges.append(brentq(lambda a: f(a) - level, inside, trial, xtol=1e-4))
+                edges.append(brentq(lambda a: f(a) - level, inside, trial, xtol=1e-7))
                 break
             inside = trial
     return edges[0], edges[1]
