@@ -89,7 +89,7 @@ def modal_analysis(p: GearParameters) -> ModalAnalysis:
             continue
         if li.imag < 0:
             continue
-        v = vec[5:, i]
+        v = vec[sys_.n_positions():, i]
         energy = masses * np.abs(v) ** 2
         share = energy / energy.sum()
         shape = v / v[np.argmax(np.abs(v))]
@@ -109,7 +109,7 @@ def modal_analysis(p: GearParameters) -> ModalAnalysis:
         "rigid-body rotation removed by the coordinate s = r_bp phi_p - r_bg phi_g; "
         + ("the motor law leaves a real speed root" if p.k_fb > 0 else "k_fb = 0 leaves a free speed root (0)")
     )
-    return ModalAnalysis(p, tuple(modes), tuple(sorted(reals)), coeffs[0], note)
+    return ModalAnalysis(p, tuple(modes), tuple(sorted(reals)), float(coeffs.K_m), note)
 
 
 #: Relative distance |i omega - lambda| / |lambda| below which a frequency counts as sitting on an
@@ -179,7 +179,7 @@ def frequency_response(p: GearParameters, frequency_hz: ArrayLike) -> FrequencyR
     Z_reached = np.linalg.solve(1j * w[:, None, None] * eye[None] - A[None], np.broadcast_to(B, (f.size, idx.size))[..., None])
     Z = np.zeros((f.size, A_all.shape[0]), dtype=complex)
     Z[:, idx] = Z_reached[..., 0]
-    vel = Z[:, 5:].T
+    vel = Z[:, sys_.n_positions():].T
     return FrequencyResponse(p, f, vel / (1j * w), vel, vel * (1j * w))
 
 

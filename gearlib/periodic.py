@@ -287,7 +287,8 @@ def periodic_steady_state(
     A_rate = np.stack([sm.A_rate for sm in segs])[seg_of]
     t_local = pts - np.array([sm.segment.t_start for sm in segs])[seg_of]
     A_pts = A_start + t_local[:, None, None] * A_rate
-    acc = np.einsum("nij,nj->ni", A_pts[:, 5:, :], Z) + np.stack([sm.b[5:] for sm in segs])[seg_of]
+    n_pos = sys_.n_positions(reduced=True)
+    acc = np.einsum("nij,nj->ni", A_pts[:, n_pos:, :], Z) + np.stack([sm.b[n_pos:] for sm in segs])[seg_of]
     force = np.einsum("nj,nj->n", np.stack([sm.mesh_row for sm in segs])[seg_of], Z)
     mu = np.array([sm.mu for sm in segs])[seg_of]
 

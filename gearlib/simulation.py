@@ -11,7 +11,7 @@ is integrated, so the result holds every degree of freedom.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -88,8 +88,9 @@ def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float
     if not full:
         return z
     g = sys_.geometry
-    s, y_p, y_g, x_p, x_g = z[:5]
-    return np.concatenate(([s / g.r_bp, 0.0, y_p, y_g, x_p, x_g], z[5:]))
+    n = sys_.n_positions(reduced=True)
+    s, y_p, y_g, x_p, x_g = z[:n]
+    return np.concatenate(([s / g.r_bp, 0.0, y_p, y_g, x_p, x_g], z[n:]))
 
 
 def _interval_model(sys_: GearSystem, t_mid: float):  # type: ignore[no-untyped-def]
@@ -109,15 +110,15 @@ def _interval_model(sys_: GearSystem, t_mid: float):  # type: ignore[no-untyped-
 
     from .friction import friction_factors
 
-    k_m, c_m = (float(np.asarray(c)) for c in sys_.coefficients(t_mid)[:2])
+    mesh = sys_.coefficients(t_mid).scalars()  # K_m, C_m are constant on the interval
     g = sys_.geometry
     actual = p.sliding_velocity_source == "actual"
 
     def matrix(t: float, z: NDArray[np.float64]) -> tuple[NDArray[np.float64], float]:
         speeds = (g.omega_p + z[6], g.omega_g + z[7]) if actual else None
         ff = friction_factors(t, p, speeds)
-        coeffs = (k_m, c_m, float(ff.mu), float(ff.arm_p), float(ff.arm_g))
-        return sys_.state_matrix(coeffs, reduced=False), coeffs[2]
+        coeffs = replace(mesh, mu=float(ff.mu), a_p=float(ff.arm_p), a_g=float(ff.arm_g))
+        return sys_.state_matrix(coeffs, reduced=False), coeffs.mu
 
     return matrix, seg.mesh_row
 
@@ -224,12 +225,13 @@ def simulate(
 
     rates = np.einsum("nij,nj->ni", A_at, states) + b_full
     force = np.einsum("nj,nj->n", rows, states)
+    n = sys_.n_positions(reduced=False)
     return TimeResponse(
         params=p,
         t=t_samples,
-        displacement=states[:, :6].T,
-        velocity=states[:, 6:].T,
-        acceleration=rates[:, 6:].T,
+        displacement=states[:, :n].T,
+        velocity=states[:, n:].T,
+        acceleration=rates[:, n:].T,
         mesh_force=force,
         friction_force=mus * force,
         method=method,

@@ -12,9 +12,9 @@ are affine in time (the contact point moves at a constant speed). Every solver w
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cached_property, lru_cache
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -25,7 +25,8 @@ from .mesh import MeshSegment, mean_mesh_stiffness, mesh_damping_coefficient, me
 from .parameters import GearParameters
 
 __all__ = [
-    "GearSystem", "SegmentMatrices", "gear_system", "bearing_damping", "parameter_values", "friction_power_on_nominal_motion",
+    "GearSystem", "SegmentMatrices", "MeshCoefficients", "gear_system", "bearing_damping", "model_constants",
+    "parameter_values", "friction_power_on_nominal_motion",
 ]
 
 
@@ -40,20 +41,67 @@ def bearing_damping(p: GearParameters) -> dict[str, float]:
     }
 
 
-def parameter_values(p: GearParameters) -> tuple[float, ...]:
-    """Numeric values of :attr:`SymbolicModel.parameters`, in the same order."""
+def model_constants(p: GearParameters) -> dict[str, float]:
+    """Value of every constant symbol of the derivation, by the symbol's name (SI units).
+
+    The lambdified functions take these in the order of :attr:`SymbolicModel.parameters`; the order
+    is read from the symbols (:func:`parameter_values`), so it cannot drift from the derivation.
+    """
     g = gear_geometry(p)
-    c = bearing_damping(p)
-    return (
-        g.I_p, g.I_g, p.m_p, p.m_g, g.r_bp, g.r_bg,
-        p.k_bx, p.k_by, p.k_bx, p.k_by,
-        c["c_xp"], c["c_yp"], c["c_xg"], c["c_yg"],
-        p.T_p, p.T_g, p.k_fb, g.omega_p, gear_torque_sign(p),
-    )
+    return {
+        "I_p": g.I_p, "I_g": g.I_g, "m_p": p.m_p, "m_g": p.m_g, "r_bp": g.r_bp, "r_bg": g.r_bg,
+        "k_xp": p.k_bx, "k_yp": p.k_by, "k_xg": p.k_bx, "k_yg": p.k_by,
+        **bearing_damping(p),
+        "T_p0": p.T_p, "T_g": p.T_g, "k_fb": p.k_fb, "omega_p": g.omega_p, "sigma": gear_torque_sign(p),
+    }
+
+
+def parameter_values(p: GearParameters) -> tuple[float, ...]:
+    """Numeric values of :attr:`SymbolicModel.parameters`, in the same order (from the symbols' names)."""
+    constants = model_constants(p)
+    return tuple(constants[name] for name in _numeric_functions().parameter_names)
+
+
+@dataclass(frozen=True)
+class MeshCoefficients:
+    """The time-varying coefficients of the equations of motion, by name (scalars or arrays over t).
+
+    Attributes
+    ----------
+    K_m : mesh stiffness, N/m.
+    C_m : mesh damping, N s/m.
+    mu : friction force per unit mesh force, F_f / N.
+    a_p, a_g : friction torque arms per unit mesh force, T_fp / N and T_fg / N, m.
+
+    The field names are the names of :attr:`SymbolicModel.coefficients`; :meth:`arguments` orders the
+    values as the derivation does.
+    """
+
+    K_m: Any
+    C_m: Any
+    mu: Any
+    a_p: Any
+    a_g: Any
+
+    def arguments(self) -> tuple[Any, ...]:
+        """The values in the order of :attr:`SymbolicModel.coefficients`."""
+        return tuple(getattr(self, name) for name in _numeric_functions().coefficient_names)
+
+    def scalars(self) -> MeshCoefficients:
+        """The same coefficients as Python floats (for a single instant)."""
+        return MeshCoefficients(*(float(np.asarray(getattr(self, f.name))) for f in fields(self)))
+
+
+#: No mesh and no friction: the argument for numeric functions that do not depend on the coefficients.
+_NO_COEFFICIENTS = MeshCoefficients(0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
 class _NumericFunctions:
+    parameter_names: tuple[str, ...]
+    coefficient_names: tuple[str, ...]
+    n_reduced_positions: int
+    n_positions: int
     A_reduced: Callable[..., NDArray[np.float64]]
     b_reduced: Callable[..., NDArray[np.float64]]
     A_full: Callable[..., NDArray[np.float64]]
@@ -78,6 +126,10 @@ def _numeric_functions() -> _NumericFunctions:
         return sp.lambdify(args, expr, modules="numpy", cse=True)
 
     return _NumericFunctions(
+        parameter_names=tuple(s.name for s in sm.parameters),
+        coefficient_names=tuple(s.name for s in sm.coefficients),
+        n_reduced_positions=sm.P.shape[0],
+        n_positions=len(sm.coordinates),
         A_reduced=fn(sm.A_reduced),
         b_reduced=fn(sm.b_reduced),
         A_full=fn(sm.A_full),
@@ -148,42 +200,45 @@ class GearSystem:
         angles = [L] if reduced else [L / g.r_bp, L / g.r_bg]
         return np.array(angles + [L] * 4 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)
 
-    def coefficients(self, t: ArrayLike) -> tuple[NDArray[np.float64], ...]:
-        """Time-varying coefficients (K_m, C_m, mu, a_p, a_g) at time ``t`` (s)."""
+    def coefficients(self, t: ArrayLike) -> MeshCoefficients:
+        """Time-varying coefficients at time ``t`` (s)."""
         k = mesh_stiffness(t, self.params).astype(float)
         ff = friction_factors(t, self.params)
-        return k, mesh_damping_coefficient(k, self.params), ff.mu, ff.arm_p, ff.arm_g
+        return MeshCoefficients(K_m=k, C_m=mesh_damping_coefficient(k, self.params), mu=ff.mu, a_p=ff.arm_p,
+                                a_g=ff.arm_g)
 
-    def mean_coefficients(self) -> tuple[float, ...]:
+    def mean_coefficients(self) -> MeshCoefficients:
         """Coefficients of the linear mean system: K_m = eps k_pair, matching C_m, no friction."""
         k = mean_mesh_stiffness(self.params)
-        return k, float(mesh_damping_coefficient(k, self.params)), 0.0, 0.0, 0.0
+        return MeshCoefficients(K_m=k, C_m=float(mesh_damping_coefficient(k, self.params)), mu=0.0, a_p=0.0, a_g=0.0)
 
-    def state_matrix(self, coefficients: tuple[float, ...], reduced: bool = True) -> NDArray[np.float64]:
+    def n_positions(self, reduced: bool = True) -> int:
+        """Number of position coordinates of the state (the rest are velocities): 5 reduced, 6 full."""
         fns = _numeric_functions()
-        fn = fns.A_reduced if reduced else fns.A_full
-        return np.asarray(fn(*parameter_values(self.params), *coefficients), dtype=float)
+        return fns.n_reduced_positions if reduced else fns.n_positions
+
+    def _evaluate(self, fn: Callable[..., NDArray[np.float64]], coefficients: MeshCoefficients) -> NDArray[np.float64]:
+        return np.asarray(fn(*parameter_values(self.params), *coefficients.arguments()), dtype=float)
+
+    def state_matrix(self, coefficients: MeshCoefficients, reduced: bool = True) -> NDArray[np.float64]:
+        fns = _numeric_functions()
+        return self._evaluate(fns.A_reduced if reduced else fns.A_full, coefficients)
 
     def forcing(self, reduced: bool = True) -> NDArray[np.float64]:
         fns = _numeric_functions()
-        fn = fns.b_reduced if reduced else fns.b_full
-        zero = (0.0,) * 5
-        return np.asarray(fn(*parameter_values(self.params), *zero), dtype=float).ravel()
+        return self._evaluate(fns.b_reduced if reduced else fns.b_full, _NO_COEFFICIENTS).ravel()
 
-    def mesh_force_row(self, coefficients: tuple[float, ...], reduced: bool = True) -> NDArray[np.float64]:
+    def mesh_force_row(self, coefficients: MeshCoefficients, reduced: bool = True) -> NDArray[np.float64]:
         fns = _numeric_functions()
-        fn = fns.mesh_row_reduced if reduced else fns.mesh_row_full
-        return np.asarray(fn(*parameter_values(self.params), *coefficients), dtype=float).ravel()
+        return self._evaluate(fns.mesh_row_reduced if reduced else fns.mesh_row_full, coefficients).ravel()
 
     def mesh_excitation(self) -> NDArray[np.float64]:
         """Input vector of a unit mesh force in the reduced first-order form, per N."""
-        fn = _numeric_functions().excitation_reduced
-        return np.asarray(fn(*parameter_values(self.params), *(0.0,) * 5), dtype=float).ravel()
+        return self._evaluate(_numeric_functions().excitation_reduced, _NO_COEFFICIENTS).ravel()
 
     def mass_matrix(self) -> NDArray[np.float64]:
         """Mass matrix M of M q'' + C q' + K q = f (kg, kg m^2), in :data:`~gearlib.equations.DOF_NAMES` order."""
-        fn = _numeric_functions().mass_matrix
-        return np.asarray(fn(*parameter_values(self.params), *(0.0,) * 5), dtype=float)
+        return self._evaluate(_numeric_functions().mass_matrix, _NO_COEFFICIENTS)
 
     def segment_at(self, t: float, reduced: bool = True) -> tuple[SegmentMatrices, float]:
         """Segment matrices and time within the mesh period for an absolute time ``t`` (s).
@@ -204,8 +259,8 @@ def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> Segm
     # exactly and avoids evaluating at the switching instants themselves (one-sided limits).
     dt = seg.t_end - seg.t_start
     t1, t2 = seg.t_start + dt / 3.0, seg.t_start + 2.0 * dt / 3.0
-    c1 = tuple(float(np.asarray(c)) for c in sys_.coefficients(t1))
-    c2 = tuple(float(np.asarray(c)) for c in sys_.coefficients(t2))
+    c1 = sys_.coefficients(t1).scalars()
+    c2 = sys_.coefficients(t2).scalars()
     A1, A2 = sys_.state_matrix(c1, reduced), sys_.state_matrix(c2, reduced)
     rate = (A2 - A1) / (t2 - t1)
     return SegmentMatrices(
@@ -214,7 +269,7 @@ def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> Segm
         A_rate=rate,
         b=sys_.forcing(reduced),
         mesh_row=sys_.mesh_force_row(c1, reduced),
-        mu=c1[2],
+        mu=c1.mu,
     )
 
 
@@ -235,6 +290,6 @@ def friction_power_on_nominal_motion(t: ArrayLike, mesh_force: ArrayLike, p: Gea
     ff = friction_factors(t, p)
     n = np.asarray(mesh_force, dtype=float)
     zero = np.zeros_like(ff.arm_p)
-    fn = _numeric_functions().friction_power_factor
-    factor = np.asarray(fn(*parameter_values(p), zero, zero, ff.mu, ff.arm_p, ff.arm_g), dtype=float)
+    coefficients = MeshCoefficients(K_m=zero, C_m=zero, mu=ff.mu, a_p=ff.arm_p, a_g=ff.arm_g)
+    factor = gear_system(p)._evaluate(_numeric_functions().friction_power_factor, coefficients)
     return np.broadcast_to(factor, np.broadcast(ff.arm_p, n).shape) * n

@@ -69,7 +69,7 @@ def test_segment_matrices_reproduce_coefficients_at_any_time(params):
     for frac in (0.05, 0.4, 0.79, 0.83, 0.9, 0.97):
         t = frac * T + 7 * T
         seg, local = sys_.segment_at(t)
-        coeffs = tuple(float(np.asarray(c)) for c in sys_.coefficients(t))
+        coeffs = sys_.coefficients(t).scalars()
         np.testing.assert_allclose(seg.A(local), sys_.state_matrix(coeffs), rtol=1e-9, atol=1e-9)
 
 
@@ -128,3 +128,19 @@ def test_mass_matrix_of_the_numeric_model_is_solid_discs_of_table_1(params):
     M = gear_system(params).mass_matrix()
     expected = np.diag([0.9 * 0.0401**2 / 2, 0.58 * 0.0325**2 / 2, 0.9, 0.58, 0.9, 0.58])
     np.testing.assert_allclose(M, expected, rtol=1e-12, atol=0.0)
+
+
+def test_named_records_follow_the_derivations_symbols(params, sm):
+    # The numeric functions are called with values looked up by the symbols' names, so the records
+    # must name every symbol, and nothing else.
+    from dataclasses import fields
+
+    from gearlib.system import MeshCoefficients, model_constants
+
+    assert set(model_constants(params)) == {s.name for s in sm.parameters}
+    assert [f.name for f in fields(MeshCoefficients)] == [s.name for s in sm.coefficients]
+    c = MeshCoefficients(K_m=1.0, C_m=2.0, mu=3.0, a_p=4.0, a_g=5.0)
+    assert c.arguments() == (1.0, 2.0, 3.0, 4.0, 5.0)
+    sys_ = gear_system(params)
+    assert sys_.n_positions(reduced=True) == sm.P.shape[0] == 5
+    assert sys_.n_positions(reduced=False) == len(sm.coordinates) == 6

@@ -25,6 +25,8 @@ from gearlib.periodic import periodic_steady_state
 from gearlib.simulation import simulate
 from gearlib.widgets.response import spectra_widget, time_response_widget
 
+from .figure_checks import bar_centres, bar_heights, dft_amplitudes, hlines, measured_mesh_period, number, xy
+
 SLOW = GearParameters(n_p_rpm=300.0)
 
 
@@ -62,20 +64,62 @@ def _acc_unit(label):
     return "m/s$^2$" in label or "m/s²" in label
 
 
-def test_time_response_figure_from_steady_states(steady):
-    fig = time_response_figure(*steady, n_periods=3)
-    assert isinstance(fig, Figure)
+# The paper's reported peaks (Section 3.2): Y 819 without friction, "more than twice" that with it,
+# X 490 with friction (zero without: no line).
+PAPER_PEAKS = {("y_p", 0.0): 819.0, ("y_p", 0.1): 2 * 819.0, ("x_p", 0.1): 490.0}
+
+
+def _phase_index(t, T, n):
+    """Sample index within the period of a steady state of n samples per period at times t."""
+    return np.round((t % T) / (T / n)).astype(int) % n
+
+
+@pytest.mark.parametrize("n_periods", [1, 3])
+def test_time_response_figure_from_steady_states(steady, n_periods):
+    fig = time_response_figure(*steady, n_periods=n_periods)
     assert len(fig.axes) == 4
     assert _ylabels(fig) and all(_acc_unit(lab) for lab in _ylabels(fig))
     assert fig.axes[-1].get_xlabel() == "time $t$ (ms)"
-    # Three mesh periods of the 128-sample orbit plus the closing sample.
-    assert fig.axes[0].lines[0].get_xydata().shape == (3 * 128 + 1, 2)
+    T = measured_mesh_period(steady[0].params)
+    for row, dof in enumerate(("y_p", "x_p")):
+        for col, res in enumerate(steady):
+            ax = fig.axes[2 * row + col]
+            t_ms, a = xy(ax.lines[0])
+            n = res.t.size
+            # n_periods repetitions of the orbit plus the closing sample, on the uniform grid j T / n.
+            np.testing.assert_allclose(t_ms, 1e3 * np.arange(n_periods * n + 1) * T / n, rtol=1e-9, atol=1e-15)
+            np.testing.assert_array_equal(a, res.acceleration[DOF_NAMES.index(dof)][np.arange(n_periods * n + 1) % n])
+            # The legend's peak is the solver's (jumps included), at least the largest plotted sample.
+            peak = number(ax.lines[0].get_label())
+            assert peak == pytest.approx(res.peak_of(dof), abs=0.5)
+            assert res.peak_of(dof) >= np.abs(a).max()
+            band = PAPER_PEAKS.get((dof, res.params.mu0))
+            assert sorted(hlines(ax, color=COLORS["paper"])) == ([] if band is None else [-band, band])
+    # Friction drives X: zero without it, nonzero with it.
+    assert not fig.axes[2].lines[0].get_ydata().any() and fig.axes[3].lines[0].get_ydata().any()
 
 
 def test_time_response_figure_from_runs_and_edges(runs, slow_steady, steady):
-    assert len(time_response_figure(*runs, n_periods=2).axes) == 4
+    fig = time_response_figure(*runs, n_periods=2)
+    assert len(fig.axes) == 4
+    T = gear_geometry(runs[0].params).mesh_period
+    for row, dof in enumerate(("y_p", "x_p")):
+        for col, (run, ss) in enumerate(zip(runs, steady)):
+            t_ms, a = xy(fig.axes[2 * row + col].lines[0])
+            # The last two mesh periods of the run (16 samples each, and the closing one), shifted by
+            # whole periods to start within the first.
+            i = DOF_NAMES.index(dof)
+            np.testing.assert_array_equal(a, run.acceleration[i][-33:])
+            shift = run.t[-33:] - 1e-3 * t_ms
+            np.testing.assert_allclose(shift / T, np.round(shift[0] / T), rtol=0, atol=1e-9)
+            assert 0.0 <= t_ms[0] < 1e3 * T
+            # After 12 periods the run has nearly settled on the periodic orbit (within 2 % of its peak).
+            orbit = ss.acceleration[i][_phase_index(run.t[-33:], T, ss.t.size)]
+            np.testing.assert_allclose(a, orbit, rtol=0, atol=0.02 * max(ss.peak_of(dof), 1e-9))
     fig = time_response_figure(*slow_steady, n_periods=1, paper=False, dofs=("y_p",))
     assert len(fig.axes) == 2
+    assert not any(hlines(ax, color=COLORS["paper"]) for ax in fig.axes)
+    np.testing.assert_array_equal(fig.axes[1].lines[0].get_ydata()[:-1], slow_steady[1].acceleration[2])
     # mu0 = 0 on both sides: the X rows hold zeros only.
     fig = time_response_figure(steady[0], steady[0])
     assert np.all(fig.axes[2].lines[0].get_ydata() == 0.0) and np.all(fig.axes[3].lines[0].get_ydata() == 0.0)
@@ -93,13 +137,43 @@ def test_time_response_figure_rejects_bad_input(steady):
 def test_transient_and_check_figures(runs, steady):
     fig = transient_figure(runs[1], steady[1])
     assert len(fig.axes) == 2 and all(_acc_unit(lab) for lab in _ylabels(fig))
+    for ax, dof in zip(fig.axes, ("y_p", "x_p")):
+        t_ms, a = xy(ax.lines[0])
+        np.testing.assert_allclose(t_ms, 1e3 * runs[1].t, rtol=1e-12)
+        np.testing.assert_array_equal(a, runs[1].acceleration[DOF_NAMES.index(dof)])
+        pk = steady[1].peak_of(dof)
+        assert sorted(hlines(ax, color="#000000")) == [-pk, pk]
     assert len(transient_figure(runs[0]).axes) == 2
-    fig = periodic_check_figure(runs[1], steady[1], n_periods=2)
-    assert len(fig.axes) == 2
+    assert not hlines(transient_figure(runs[0]).axes[0], color="#000000")
     with pytest.raises(ValueError, match="TimeResponse"):
         transient_figure(steady[1])
     with pytest.raises(ValueError, match="n_periods"):
         periodic_check_figure(runs[1], steady[1], n_periods=100)
+
+
+@pytest.mark.parametrize("case", [0, 1], ids=["without", "with"])
+def test_periodic_check_figure_lines(runs, steady, case):
+    run, ss = runs[case], steady[case]
+    fig = periodic_check_figure(run, ss, n_periods=2)
+    assert len(fig.axes) == 2
+    T = gear_geometry(run.params).mesh_period
+    for ax, dof in zip(fig.axes, ("y_p", "x_p")):
+        i = DOF_NAMES.index(dof)
+        t_ms, a = xy(ax.lines[0])
+        np.testing.assert_allclose(t_ms, 1e3 * run.t[-33:], rtol=1e-12)
+        np.testing.assert_array_equal(a, run.acceleration[i][-33:])
+        # Markers: the orbit's samples (128 per period) at their own times, over the same window.
+        tm_ms, am = xy(ax.lines[1])
+        tm = 1e-3 * tm_ms
+        assert tm[0] >= run.t[-33] - 1e-12 and tm[-1] <= run.t[-1] + 1e-12
+        assert tm.size in (2 * ss.t.size, 2 * ss.t.size + 1)
+        np.testing.assert_allclose(np.diff(tm), T / ss.t.size, rtol=1e-6)
+        np.testing.assert_array_equal(am, ss.acceleration[i][_phase_index(tm, T, ss.t.size)])
+        # Where the grids meet, line and markers agree to 2 % of the peak: the run has settled.
+        common = np.isin(np.round(tm / (T / 128)), np.round(run.t[-33:] / (T / 128)))
+        assert common.sum() >= 32
+        np.testing.assert_allclose(am[common], np.interp(tm[common], run.t[-33:], a), rtol=0,
+                                   atol=0.02 * max(ss.peak_of(dof), 1e-9))
 
 
 def test_spectrum_figure(steady, runs, slow_steady):
@@ -107,10 +181,52 @@ def test_spectrum_figure(steady, runs, slow_steady):
     assert len(fig.axes) == 4
     assert fig.axes[-1].get_xlabel() == "frequency $f$ (Hz)"
     assert all(_acc_unit(lab) for lab in _ylabels(fig))
-    fig = spectrum_figure(*runs, exact=steady, n_periods=8)
-    assert len(fig.axes) == 4
     fig = spectrum_figure(*slow_steady, orders=3, f_max_hz=500.0)
     assert fig.axes[0].get_xlim() == (0.0, 500.0)
+    gmf = 1.0 / measured_mesh_period(SLOW)  # 290 Hz: only the first line is below 500 Hz
+    for ax, res, dof in zip(fig.axes, slow_steady * 2, ("y_p", "y_p", "x_p", "x_p")):
+        segs = ax.collections[0].get_segments()
+        assert [s[0, 0] for s in segs] == pytest.approx([gmf], rel=1e-9)
+        assert segs[0][1, 1] == res.harmonic_amplitudes(dof, 1)[0]
+
+
+@pytest.mark.parametrize("orders", [3, 10])
+def test_spectrum_figure_lines_are_the_harmonics(steady, orders):
+    fig = spectrum_figure(*steady, orders=orders)
+    gmf = 1.0 / measured_mesh_period(steady[0].params)
+    for ax, res, dof in zip(fig.axes, steady * 2, ("y_p", "y_p", "x_p", "x_p")):
+        segs = ax.collections[0].get_segments()
+        np.testing.assert_allclose([s[0, 0] for s in segs], gmf * np.arange(1, orders + 1), rtol=1e-9)
+        assert all(s[0, 1] == 0.0 for s in segs)
+        np.testing.assert_array_equal([s[1, 1] for s in segs], res.harmonic_amplitudes(dof, orders))
+        # The exact lines against a plain DFT of the plotted orbit's 128 samples: the jumps of the
+        # acceleration at the switching instants alias at O(1/128) (measured up to 4.4 %).
+        i = DOF_NAMES.index(dof)
+        np.testing.assert_allclose([s[1, 1] for s in segs][:3], dft_amplitudes(res.acceleration[i], np.arange(1, 4)),
+                                   rtol=0.06, atol=1e-9)
+
+
+def test_spectrum_figure_of_runs_is_their_dft(runs, steady):
+    fig = spectrum_figure(*runs, exact=steady, n_periods=8)
+    assert len(fig.axes) == 4
+    gmf = 1.0 / measured_mesh_period(runs[0].params)
+    for ax, run, ss, dof in zip(fig.axes, runs * 2, steady * 2, ("y_p", "y_p", "x_p", "x_p")):
+        window = run.acceleration[DOF_NAMES.index(dof)][-129:-1]  # the last 8 whole periods, 128 samples
+        bins = np.arange(65)  # up to Nyquist, 8 GMF (below the default f_max of 10.5 GMF)
+        segs = ax.collections[0].get_segments()
+        np.testing.assert_allclose([s[0, 0] for s in segs], bins * gmf / 8, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose([s[1, 1] for s in segs], dft_amplitudes(window, bins), rtol=1e-9, atol=1e-9)
+        # The exact markers: harmonics 1..10 of the periodic solution (all below f_max = 10.5 GMF).
+        x, y = xy([ln for ln in ax.lines if ln.get_marker() == "o"][0])
+        np.testing.assert_allclose(x, gmf * np.arange(1, 11), rtol=1e-9)
+        np.testing.assert_array_equal(y, ss.harmonic_amplitudes(dof, 10))
+        # The run has nearly settled: its lines at k GMF are those of the orbit sampled on the same grid
+        # (16 samples a period alias the jumps by some 10 %, so the exact lines are not the reference).
+        T = 1.0 / gmf
+        orbit = ss.acceleration[DOF_NAMES.index(dof)][_phase_index(run.t[-129:-1], T, ss.t.size)]
+        at_gmf = 8 * np.arange(1, 4)
+        np.testing.assert_allclose(dft_amplitudes(window, at_gmf), dft_amplitudes(orbit, at_gmf),
+                                   rtol=0, atol=0.02 * max(ss.peak_of(dof), 1e-9))
 
 
 def test_spectrum_figure_lines_are_the_harmonics(steady):
@@ -130,14 +246,40 @@ def test_spectrum_figure_rejects_bad_input(steady):
         spectrum_figure(*steady, exact=(steady[0],))
 
 
+# The paper's Fig. 11 (1, 2, 3 x GMF): Y without and with friction, X with friction (X without: zero).
+PAPER_BARS = {("y_p", "without"): [326.0, 528.0, 24.0], ("y_p", "with"): [527.0, 1060.0, 937.0],
+              ("x_p", "without"): [0.0, 0.0, 0.0], ("x_p", "with"): [357.0, 171.0, 51.0]}
+
+
 def test_harmonic_bars_figure(steady, runs, slow_steady):
     fig = harmonic_bars_figure(*steady)
     assert len(fig.axes) == 2
-    assert len(fig.axes[0].patches) == 4 * 3  # (ours, paper) x (without, with) x 3 orders
-    heights = [r.get_height() for r in fig.axes[0].containers[0]]
-    np.testing.assert_allclose(heights, steady[0].harmonic_amplitudes("y_p", 3))
-    assert len(harmonic_bars_figure(*runs, n_periods=8, paper=False).axes[0].patches) == 2 * 3
-    assert len(harmonic_bars_figure(*slow_steady, orders=5).axes) == 2
+    for ax, dof in zip(fig.axes, ("y_p", "x_p")):
+        assert len(ax.patches) == 4 * 3  # (ours, paper) x (without, with) x 3 orders
+        ours0, ours1, paper0, paper1 = ax.containers
+        np.testing.assert_array_equal(bar_heights(ours0), steady[0].harmonic_amplitudes(dof, 3))
+        np.testing.assert_array_equal(bar_heights(ours1), steady[1].harmonic_amplitudes(dof, 3))
+        np.testing.assert_array_equal(bar_heights(paper0), PAPER_BARS[dof, "without"])
+        np.testing.assert_array_equal(bar_heights(paper1), PAPER_BARS[dof, "with"])
+        # Each group of four bars is centred on its order k.
+        centres = np.array([bar_centres(c) for c in ax.containers])
+        np.testing.assert_allclose(centres.mean(axis=0), [1, 2, 3], rtol=1e-12)
+        # Bar labels print the heights.
+        labels = [t.get_text() for t in ax.texts]
+        assert labels[:3] == [f"{v:.0f}" for v in steady[0].harmonic_amplitudes(dof, 3)]
+    # From time integrations: the DFT of the last 8 periods at bins 8, 16, 24 (k GMF).
+    fig = harmonic_bars_figure(*runs, n_periods=8, paper=False)
+    for ax, dof in zip(fig.axes, ("y_p", "x_p")):
+        assert len(ax.patches) == 2 * 3
+        for c, run in zip(ax.containers, runs):
+            window = run.acceleration[DOF_NAMES.index(dof)][-129:-1]
+            np.testing.assert_allclose(bar_heights(c), dft_amplitudes(window, [8, 16, 24]), rtol=1e-9, atol=1e-9)
+    # Five orders: the paper reports three, so its bars 4 and 5 are empty (zero height, no label).
+    fig = harmonic_bars_figure(*slow_steady, orders=5)
+    assert len(fig.axes) == 2
+    for ax, dof in zip(fig.axes, ("y_p", "x_p")):
+        np.testing.assert_array_equal(bar_heights(ax.containers[1]), slow_steady[1].harmonic_amplitudes(dof, 5))
+        np.testing.assert_array_equal(bar_heights(ax.containers[3]), PAPER_BARS[dof, "with"] + [0.0, 0.0])
     with pytest.raises(ValueError, match="orders"):
         harmonic_bars_figure(*steady, orders=0)
 

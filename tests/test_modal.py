@@ -41,7 +41,7 @@ def test_undamped_frequencies_solve_the_generalised_problem():
     p = GearParameters(zeta_mesh=0.0, zeta_bearing=0.0, k_fb=0.0)
     sys_ = gear_system(p)
     g = sys_.geometry
-    km = sys_.mean_coefficients()[0]
+    km = sys_.mean_coefficients().K_m
     w = np.array([g.r_bp, -g.r_bg, 1.0, -1.0])
     K = km * np.outer(w, w) + np.diag([0, 0, p.k_by, p.k_by])
     M = np.diag([g.I_p, g.I_g, p.m_p, p.m_g])

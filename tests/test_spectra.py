@@ -12,7 +12,24 @@ def test_known_signal_amplitudes():
     spec = amplitude_spectrum(x, 1 / fs)
     assert spec.amplitude[0] == pytest.approx(3.0)  # DC is not doubled
     assert spec.frequency_hz[n_periods] == pytest.approx(f0)
-    assert peak_amplitude(x - 3.0) == pytest.approx(np.abs(x - 3.0).max())
+    # 64 samples per period hit the crest of a cosine exactly: the peak of 2 cos is 2.
+    assert peak_amplitude(2.0 * np.cos(2 * np.pi * f0 * t)) == pytest.approx(2.0, rel=1e-15)
+    assert peak_amplitude([0.5, -7.0, 3.0]) == 7.0  # the largest magnitude, negative or not
+
+
+def test_line_off_a_bin_leaks_and_whole_periods_do_not():
+    # 10.5 periods of a unit cosine: no bin holds the line, its energy spreads (Parseval still holds).
+    n = 256
+    t = np.arange(n) / n
+    spec = amplitude_spectrum(np.cos(2 * np.pi * 10.5 * t), 1.0 / n)
+    assert spec.amplitude.max() < 0.7
+    spec = amplitude_spectrum(np.cos(2 * np.pi * 10 * t), 1.0 / n)
+    assert spec.amplitude[10] == pytest.approx(1.0, rel=1e-12)
+    assert np.delete(spec.amplitude, 10).max() < 1e-12
+    # Parseval for a real signal: mean square = DC^2 + sum of (amplitude^2 / 2) over the other bins.
+    x = np.random.default_rng(0).normal(size=n)
+    a = amplitude_spectrum(x, 1.0).amplitude
+    assert np.mean(x**2) == pytest.approx(a[0] ** 2 + np.sum(a[1:-1] ** 2) / 2 + a[-1] ** 2, rel=1e-12)
 
 
 def test_nyquist_bin_not_doubled():
