@@ -20,7 +20,15 @@ from .friction import (
     sliding_velocity,
 )
 from .geometry import Geometry, gear_geometry
-from .mesh import contact_positions, mean_mesh_stiffness, mesh_damping, mesh_stiffness, pairs_in_contact, switching_times
+from .mesh import (
+    contact_positions,
+    mean_mesh_stiffness,
+    mesh_damping,
+    mesh_stiffness,
+    pairs_in_contact,
+    static_mesh_load,
+    switching_times,
+)
 from .parameters import PARAMETER_NAMES, GearParameters
 
 __version__ = "0.1.0"
@@ -40,12 +48,16 @@ _LAZY = {
     "harmonic_amplitudes": "spectra",
     "peak_amplitude": "spectra",
     "scorecard": "scorecard",
+    "friction_comparison": "studies",
+    "mean_system_response": "studies",
+    "bearing_stiffness_scan": "studies",
+    "damping_study": "studies",
     "PAPER": "paper",
 }
 
 __all__ = [
     "GearParameters", "PARAMETER_NAMES", "Geometry", "gear_geometry",
-    "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping", "mean_mesh_stiffness",
+    "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping", "mean_mesh_stiffness", "static_mesh_load",
     "switching_times", "FrictionFactors", "friction_arms", "sliding_velocity", "friction_coefficients",
     "friction_factors", "friction_force", "friction_torques", "friction_power", *_LAZY,
 ]

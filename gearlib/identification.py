@@ -20,16 +20,17 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
 from .modal import modal_analysis
 from .paper import PAPER_FREQUENCIES_HZ
 from .parameters import GearParameters
+from .studies import StiffnessScan, bearing_stiffness_scan
 
 __all__ = [
     "BearingFit", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
-    "eigenvalue_list_hz",
+    "eigenvalue_list_hz", "IdentificationStudy", "identification_study",
 ]
 
 
@@ -223,3 +224,49 @@ def _valley_1d(f: Callable[[float], float], x0: float, lo: float, hi: float, lev
                 break
             inside = trial
     return edges[0], edges[1]
+
+
+@dataclass(frozen=True)
+class IdentificationStudy:
+    """What the two reported frequencies say about the bearing stiffness (the figure of the gaps chapter).
+
+    Attributes
+    ----------
+    params : base parameters.
+    bound_hz : :func:`highest_mode_bound_hz` of ``params``.
+    line : the modes over ``line.k_by`` at the fixed k_bx of ``params``.
+    grid : stiffness values of a square (k_bx, k_by) grid, N/m.
+    grid_highest_hz : highest natural frequency on the grid, ``[i_by, i_bx]``, Hz.
+    """
+
+    params: GearParameters
+    bound_hz: float
+    line: StiffnessScan
+    grid: NDArray[np.float64]
+    grid_highest_hz: NDArray[np.float64]
+
+    def grid_minimum(self) -> tuple[float, float, float]:
+        """(k_bx, k_by, frequency) of the lowest highest mode on the grid."""
+        i, j = np.unravel_index(np.argmin(self.grid_highest_hz), self.grid_highest_hz.shape)
+        return float(self.grid[j]), float(self.grid[i]), float(self.grid_highest_hz[i, j])
+
+
+def identification_study(
+    p: GearParameters, k_by_values: ArrayLike | None = None, k_grid: ArrayLike | None = None
+) -> IdentificationStudy:
+    """Modes against k_by at ``p``'s k_bx (default 1e6-1e10 N/m, 121 values) and the highest mode
+    over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side)."""
+    k_by = _stiffness_grid(k_by_values, np.logspace(6, 10, 121), "k_by_values")
+    grid = _stiffness_grid(k_grid, np.logspace(6, 10, 17), "k_grid")
+    line = bearing_stiffness_scan(p, np.full(k_by.size, p.k_bx), k_by)
+    kx, ky = np.meshgrid(grid, grid)  # [i_by, i_bx]
+    square = bearing_stiffness_scan(p, kx.ravel(), ky.ravel())
+    top = square.frequencies_hz()[:, -1].reshape(kx.shape)
+    return IdentificationStudy(p, highest_mode_bound_hz(p), line, grid, top)
+
+
+def _stiffness_grid(values: ArrayLike | None, default: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+    v = default if values is None else np.asarray(values, dtype=float).ravel()
+    if v.size < 2 or not np.all(np.isfinite(v)) or np.any(v <= 0):
+        raise ValueError(f"{name} must hold at least two positive, finite stiffness values in N/m")
+    return np.sort(v)

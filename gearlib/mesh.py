@@ -28,6 +28,7 @@ __all__ = [
     "mesh_stiffness",
     "mesh_damping",
     "mean_mesh_stiffness",
+    "static_mesh_load",
     "mesh_damping_coefficient",
     "mesh_segments",
     "switching_times",
@@ -74,6 +75,12 @@ def pairs_in_contact(t: ArrayLike, p: GearParameters) -> NDArray[np.int_]:
 def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2)."""
     return pairs_in_contact(t, p) * p.k_pair
+
+
+def static_mesh_load(p: GearParameters) -> float:
+    """The mesh force of static equilibrium, N = T_g / r_bg, N (the load torque through the gear's base
+    radius; the reference load of the friction figures)."""
+    return p.T_g / gear_geometry(p).r_bg
 
 
 def mean_mesh_stiffness(p: GearParameters) -> float:

@@ -19,11 +19,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .equations import DOF_NAMES
+from .geometry import gear_geometry
 from .parameters import GearParameters
 from .system import GearSystem, gear_system
 
@@ -82,13 +84,35 @@ class SteadyState:
         """Largest Floquet multiplier modulus (< 1 for a stable steady state)."""
         return float(np.abs(self.floquet_multipliers[0]))
 
-    def harmonic_amplitudes(self, dof: str, orders: int = 3) -> NDArray[np.float64]:
-        """Single-sided amplitudes 2 |c_k| at k GMF, k = 1..orders, of a DOF's acceleration."""
+    #: The harmonics are exact Fourier coefficients, not FFT bins (see :class:`gearlib.studies.Response`).
+    exact: ClassVar[bool] = True
+
+    def harmonic_amplitudes(self, dof: str, orders: int = 3, n_periods: int | None = None) -> NDArray[np.float64]:
+        """Single-sided amplitudes 2 |c_k| at k GMF, k = 1..orders, of a DOF's acceleration.
+
+        ``n_periods`` is accepted for the :class:`~gearlib.studies.Response` protocol; a periodic
+        orbit's harmonics do not depend on it.
+        """
         return 2.0 * np.abs(self.harmonics[DOF_NAMES.index(dof), :orders])
 
-    def peak_of(self, dof: str) -> float:
-        """max |a| of a DOF's acceleration over the period."""
+    def peak_of(self, dof: str, n_periods: int | None = None) -> float:
+        """max |a| of a DOF's acceleration over the period (with the one-sided limits at the jumps)."""
         return float(self.peak[DOF_NAMES.index(dof)])
+
+    def steady_series(self, dof: str, n_periods: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Times (s, from the start of a mesh cycle) and accelerations over ``n_periods`` periods, closed
+        by the first sample of the next period."""
+        i = DOF_NAMES.index(dof)
+        T = gear_geometry(self.params).mesh_period
+        t = (self.t[None, :] + T * np.arange(n_periods)[:, None]).ravel()
+        a = np.tile(self.acceleration[i], n_periods)
+        return np.append(t, n_periods * T), np.append(a, self.acceleration[i, 0])
+
+    def spectrum_lines(self, dof: str, orders: int, n_periods: int | None = None) -> tuple[NDArray, NDArray]:
+        """(frequency Hz, amplitude) of the exact mesh harmonics 1..orders."""
+        gmf = gear_geometry(self.params).gmf_hz
+        k = np.arange(1, min(orders, self.harmonics.shape[1]) + 1)
+        return k * gmf, self.harmonic_amplitudes(dof, int(k[-1]))
 
 
 def _hop_propagators(

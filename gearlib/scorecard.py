@@ -15,7 +15,7 @@ from .identification import eigenvalue_list_hz, highest_mode_bound_hz
 from .modal import modal_analysis
 from .paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
 from .parameters import GearParameters
-from .periodic import periodic_steady_state
+from .studies import Response, friction_comparison
 
 __all__ = ["PAPER", "FIGURES", "ScoreRow", "score_rows", "verdict", "scorecard"]
 
@@ -49,8 +49,13 @@ FIGURES: list[dict[str, str]] = [
 
 @dataclass(frozen=True)
 class ScoreRow:
-    """One reported number: the paper's value, ours, their ratio and a verdict with its reason."""
+    """One reported number: the paper's value, ours, their ratio and a verdict with its reason.
 
+    ``key`` is stable (``"mode_1_hz"``, ``"y_2gmf_with"``, ...): chapters look rows up by it;
+    ``quantity`` is the text shown.
+    """
+
+    key: str
     quantity: str
     paper: float
     ours: float
@@ -95,21 +100,21 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     resp = _responses(p) if responses is None else responses
     rows: list[ScoreRow] = []
 
-    def add(q: str, paper: float, ours: float, reason: str, **kw: Any) -> None:
+    def add(key: str, q: str, paper: float, ours: float, reason: str, **kw: Any) -> None:
         ratio = None if paper == 0.0 else ours / paper
-        rows.append(ScoreRow(q, paper, ours, ratio, verdict(paper, ours, **kw), reason))
+        rows.append(ScoreRow(key, q, paper, ours, ratio, verdict(paper, ours, **kw), reason))
 
-    add("contact ratio", PAPER["contact_ratio"], g.contact_ratio,
+    add("contact_ratio", "contact ratio", PAPER["contact_ratio"], g.contact_ratio,
         "derived from Table 1's geometry; the printed value differs in the 4th digit")
-    add("gear speed (rpm)", PAPER["gear_speed_rpm"], g.n_g_rpm,
+    add("gear_speed_rpm", "gear speed (rpm)", PAPER["gear_speed_rpm"], g.n_g_rpm,
         "we take the speed ratio from the base radii (sliding vanishes exactly at the pitch point)")
-    add("1st mode (Hz)", PAPER["mode_1_hz"], float(modes[0]),
+    add("mode_1_hz", "1st mode (Hz)", PAPER["mode_1_hz"], float(modes[0]),
         "bearing stiffness identified from this number and the next (gearlib.identification)",
         allow_qualitative=False)
-    add("5th mode (Hz)", PAPER["mode_5_hz"], float(modes[-1]),
+    add("mode_5_hz", "5th mode (Hz)", PAPER["mode_5_hz"], float(modes[-1]),
         f"no bearing stiffness can: the highest mode is at least {highest_mode_bound_hz(p):.0f} Hz "
         "(interlacing bound on the undamped model)", allow_qualitative=False)
-    add("5th state-space eigenvalue (Hz)", PAPER["mode_5_hz"], float(eig[4]),
+    add("eigenvalue_5_hz", "5th state-space eigenvalue (Hz)", PAPER["mode_5_hz"], float(eig[4]),
         "the paper's 'fifth mode' read as the 5th entry of an eigenvalue list (each mode twice): our 3rd mode",
         allow_qualitative=False)
     y0, y1 = resp["without_friction"]["y_p"], resp["with_friction"]["y_p"]
@@ -117,23 +122,23 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     amp_reason = ("amplitude set by the unreported damping ratio and bearing damping; unit assumed m/s^2")
     effect_reason = (f"friction changes our Y peak by {100 * (y1['peak'] / y0['peak'] - 1):+.1f} %: the pairs' "
                      "friction forces cancel in double contact; no tested variant gives the paper's effect")
-    add("Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"], amp_reason)
-    add(f"Y amplitude ratio, with / without friction (paper: more than {FRICTION_PEAK_FACTOR:g})", FRICTION_PEAK_FACTOR,
+    add("y_peak_without", "Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"], amp_reason)
+    add("y_peak_ratio", f"Y amplitude ratio, with / without friction (paper: more than {FRICTION_PEAK_FACTOR:g})", FRICTION_PEAK_FACTOR,
         y1["peak"] / y0["peak"],
         effect_reason, paper_base=1.0, ours_base=1.0)
-    add("X amplitude without friction", 0.0, x0["peak"], "X is driven only by friction: exactly zero (tested)")
-    add("X amplitude with friction", PAPER["with_friction"]["x_p"]["peak"], x1["peak"],
+    add("x_peak_without", "X amplitude without friction", 0.0, x0["peak"], "X is driven only by friction: exactly zero (tested)")
+    add("x_peak_with", "X amplitude with friction", PAPER["with_friction"]["x_p"]["peak"], x1["peak"],
         "friction forces of the two pairs cancel in double contact, leaving a small X excitation",
         paper_base=0.0, ours_base=x0["peak"])
     for k in range(3):
         order = f"{k + 1}xGMF"
-        add(f"Y {order} without friction", PAPER["without_friction"]["y_p"]["harmonics"][k],
+        add(f"y_{k + 1}gmf_without", f"Y {order} without friction", PAPER["without_friction"]["y_p"]["harmonics"][k],
             y0["harmonics"][k], amp_reason)
-        add(f"Y {order} with friction", PAPER["with_friction"]["y_p"]["harmonics"][k], y1["harmonics"][k],
+        add(f"y_{k + 1}gmf_with", f"Y {order} with friction", PAPER["with_friction"]["y_p"]["harmonics"][k], y1["harmonics"][k],
             effect_reason, paper_base=PAPER["without_friction"]["y_p"]["harmonics"][k],
             ours_base=y0["harmonics"][k])
-        add(f"X {order} without friction", 0.0, x0["harmonics"][k], "X is driven only by friction (tested)")
-        add(f"X {order} with friction", PAPER["with_friction"]["x_p"]["harmonics"][k], x1["harmonics"][k],
+        add(f"x_{k + 1}gmf_without", f"X {order} without friction", 0.0, x0["harmonics"][k], "X is driven only by friction (tested)")
+        add(f"x_{k + 1}gmf_with", f"X {order} with friction", PAPER["with_friction"]["x_p"]["harmonics"][k], x1["harmonics"][k],
             "small X excitation: the two pairs' friction forces cancel in double contact",
             paper_base=0.0, ours_base=x0["harmonics"][k])
     return rows
@@ -141,13 +146,13 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
 
 def _responses(p: GearParameters) -> dict[str, Any]:
     """Pinion Y/X steady-state peaks and harmonics without (mu0 = 0) and with friction."""
-    return {"without_friction": _response(p.replace(mu0=0.0)), "with_friction": _response(p)}
+    comparison = friction_comparison(p)
+    return {"without_friction": _response(comparison.without), "with_friction": _response(comparison.with_)}
 
 
-def _response(p: GearParameters) -> dict[str, Any]:
-    ss = periodic_steady_state(p)
+def _response(result: Response) -> dict[str, Any]:
     return {
-        dof: {"peak": ss.peak_of(dof), "harmonics": [float(a) for a in ss.harmonic_amplitudes(dof, 3)]}
+        dof: {"peak": result.peak_of(dof), "harmonics": [float(a) for a in result.harmonic_amplitudes(dof, 3)]}
         for dof in ("y_p", "x_p")
     }
 

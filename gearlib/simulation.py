@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,6 +24,10 @@ from .system import GearSystem, gear_system
 __all__ = ["TimeResponse", "SimulationError", "simulate", "static_equilibrium"]
 
 _METHODS = ("Radau", "BDF", "LSODA", "RK45", "DOP853")
+
+
+#: Whole mesh periods at the end of a run taken as its steady state when none is given.
+STEADY_PERIODS = 20
 
 
 class SimulationError(RuntimeError):
@@ -58,9 +63,39 @@ class TimeResponse:
     rtol: float
     n_rhs: int
 
+    #: Harmonics come from FFT bins of the steady window (see :class:`gearlib.studies.Response`).
+    exact: ClassVar[bool] = False
+
     def dof(self, name: str) -> int:
         """Row index of a degree of freedom (``"y_p"`` etc.)."""
         return DOF_NAMES.index(name)
+
+    def steady_series(self, dof: str, n_periods: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Times (s, from the start of a mesh cycle) and accelerations of the last ``n_periods`` whole
+        periods, closed by the first sample after them."""
+        sl = self.steady_window(n_periods)
+        t = self.t[sl.start:sl.stop + 1]
+        T = gear_system(self.params).geometry.mesh_period
+        return t - T * math.floor(t[0] / T + 1e-9), self.acceleration[self.dof(dof), sl.start:sl.stop + 1]
+
+    def peak_of(self, dof: str, n_periods: int = STEADY_PERIODS) -> float:
+        """max |a| of a DOF's acceleration over the last ``n_periods`` whole mesh periods."""
+        return float(np.max(np.abs(self.acceleration[self.dof(dof), self.steady_window(n_periods)])))
+
+    def harmonic_amplitudes(self, dof: str, orders: int = 3, n_periods: int = STEADY_PERIODS) -> NDArray[np.float64]:
+        """Amplitudes at 1..orders x GMF from the FFT of the last ``n_periods`` whole mesh periods."""
+        from .spectra import harmonic_amplitudes
+
+        gmf = gear_system(self.params).geometry.gmf_hz
+        signal = self.acceleration[self.dof(dof), self.steady_window(n_periods)]
+        return harmonic_amplitudes(signal, self.t[1] - self.t[0], gmf, orders)
+
+    def spectrum_lines(self, dof: str, orders: int, n_periods: int = STEADY_PERIODS) -> tuple[NDArray, NDArray]:
+        """(frequency Hz, amplitude) of every FFT bin of the last ``n_periods`` whole mesh periods."""
+        from .spectra import amplitude_spectrum
+
+        spec = amplitude_spectrum(self.acceleration[self.dof(dof), self.steady_window(n_periods)], self.t[1] - self.t[0])
+        return spec.frequency_hz, spec.amplitude
 
     def steady_window(self, n_periods: int) -> slice:
         """Slice of the last ``n_periods`` whole mesh periods of the samples."""

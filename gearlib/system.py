@@ -21,7 +21,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from .friction import friction_factors, gear_torque_sign
 from .geometry import Geometry, gear_geometry
-from .mesh import MeshSegment, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, mesh_stiffness
+from .mesh import (
+    MeshSegment,
+    mean_mesh_stiffness,
+    mesh_damping_coefficient,
+    mesh_segments,
+    mesh_stiffness,
+    static_mesh_load,
+)
 from .parameters import GearParameters
 
 __all__ = [
@@ -195,7 +202,7 @@ class GearSystem:
         """
         p, g = self.params, self.geometry
         k_mean = mean_mesh_stiffness(p)
-        L = p.T_g / g.r_bg / k_mean
+        L = static_mesh_load(p) / k_mean
         W = math.sqrt(k_mean / g.equivalent_mass)
         angles = [L] if reduced else [L / g.r_bp, L / g.r_bg]
         return np.array(angles + [L] * 4 + [L * W / g.r_bp, L * W / g.r_bg] + [L * W] * 4)

@@ -13,12 +13,11 @@ from typing import Any
 
 import numpy as np
 
-from .geometry import gear_geometry
 from .paper import FRICTION_PEAK_FACTOR, PAPER
 from .parameters import GearParameters
-from .periodic import periodic_steady_state
+from .studies import FrictionComparison, Response, friction_comparison
 
-__all__ = ["VARIANTS", "VariantResult", "friction_variant_study", "steady_response"]
+__all__ = ["VARIANTS", "VariantResult", "friction_variant_study"]
 
 #: name -> (description, parameter changes)
 VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
@@ -38,58 +37,61 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 
 @dataclass(frozen=True)
 class VariantResult:
-    """Steady-state pinion accelerations (m/s^2) of one variant, without and with friction.
+    """One variant of the friction model, without and with friction.
 
     Attributes
     ----------
     name, description : the variant.
-    without, with_ : dict with ``y_peak``, ``x_peak``, ``y`` (1-3 x GMF), ``x`` (1-3 x GMF).
-    y_peak_ratio : Y peak with / without friction (the paper: more than 2).
-    reproduces_pattern : Y peak at least doubled, Y 3 x GMF grown at least tenfold and X at GMF within a
-        factor of 3 of the paper's 357 -- the paper's friction effect in three numbers.
-    method : "periodic" (exact steady state) or "time integration" (nonlinear variants).
+    comparison : its :class:`~gearlib.studies.FrictionComparison`.
+
+    The properties read the pinion's Y/X accelerations (m/s^2) off the comparison.
     """
 
     name: str
     description: str
-    without: dict[str, Any]
-    with_: dict[str, Any]
-    y_peak_ratio: float
-    reproduces_pattern: bool
-    method: str
+    comparison: FrictionComparison
+
+    @property
+    def without(self) -> dict[str, Any]:
+        """``y_peak``, ``x_peak``, ``y`` (1-3 x GMF), ``x`` (1-3 x GMF) without friction."""
+        return _summary(self.comparison.without)
+
+    @property
+    def with_(self) -> dict[str, Any]:
+        """The same with friction."""
+        return _summary(self.comparison.with_)
+
+    @property
+    def method(self) -> str:
+        """"periodic" (exact steady state) or "time integration" (nonlinear variants)."""
+        return self.comparison.method
+
+    @property
+    def y_peak_ratio(self) -> float:
+        """Y peak with / without friction (the paper: more than two)."""
+        return self.comparison.ratio("y_p")
+
+    @property
+    def reproduces_pattern(self) -> bool:
+        """Y peak at least doubled, Y 3 x GMF grown at least tenfold and X at GMF within a factor of 3
+        of the paper's -- the paper's friction effect in three numbers."""
+        (y0, y1), (_, x1) = self.comparison.harmonics("y_p"), self.comparison.harmonics("x_p")
+        x_paper = PAPER["with_friction"]["x_p"]["harmonics"][0]
+        return bool(self.y_peak_ratio >= FRICTION_PEAK_FACTOR and y1[2] >= 10.0 * y0[2]
+                    and x_paper / 3.0 <= x1[0] <= 3.0 * x_paper)
 
 
-def steady_response(p: GearParameters, *, t_end: float = 0.04) -> tuple[dict[str, Any], str]:
-    """Pinion Y/X peak and 1-3 x GMF amplitudes in steady state (m/s^2) for any variant.
-
-    Linear variants use the exact periodic solver; the regularised sign and the actual sliding
-    velocity need time integration (LSODA, from equilibrium, last 20 mesh periods of ``t_end``).
-    """
-    if p.friction_is_piecewise_affine:
-        ss = periodic_steady_state(p)
-        return {
-            "y_peak": ss.peak_of("y_p"), "x_peak": ss.peak_of("x_p"),
-            "y": ss.harmonic_amplitudes("y_p").tolist(), "x": ss.harmonic_amplitudes("x_p").tolist(),
-        }, "periodic"
-    from .simulation import simulate
-    from .spectra import harmonic_amplitudes
-
-    per = 64
-    run = simulate(p, t_end=t_end, method="LSODA", rtol=1e-7, samples_per_period=per)
-    w = run.steady_window(20)
-    g = gear_geometry(p)
-    y, x = run.acceleration[run.dof("y_p")][w], run.acceleration[run.dof("x_p")][w]
-    dt = g.mesh_period / per
+def _summary(result: Response) -> dict[str, Any]:
     return {
-        "y_peak": float(np.abs(y).max()), "x_peak": float(np.abs(x).max()),
-        "y": harmonic_amplitudes(y, dt, g.gmf_hz).tolist(), "x": harmonic_amplitudes(x, dt, g.gmf_hz).tolist(),
-    }, "time integration"
+        "y_peak": result.peak_of("y_p"), "x_peak": result.peak_of("x_p"),
+        "y": result.harmonic_amplitudes("y_p").tolist(), "x": result.harmonic_amplitudes("x_p").tolist(),
+    }
 
 
 def friction_variant_study(
     p: GearParameters | None = None, names: tuple[str, ...] | None = None
 ) -> list[VariantResult]:
-    """Run each variant (default: all of :data:`VARIANTS`) with mu0 = 0 and with ``p.mu0``."""
+    """:func:`~gearlib.studies.friction_comparison` of each variant (default: all of :data:`VARIANTS`)."""
     p = GearParameters() if p is None else p
     names = tuple(VARIANTS) if names is None else names
     out = []
@@ -97,15 +99,5 @@ def friction_variant_study(
         if name not in VARIANTS:
             raise ValueError(f"unknown variant {name!r}: valid names are {', '.join(VARIANTS)}")
         desc, changes = VARIANTS[name]
-        q = p.replace(**changes)
-        with_, method = steady_response(q)
-        without, _ = steady_response(q.replace(mu0=0.0))
-        ratio = with_["y_peak"] / without["y_peak"]
-        x_paper = PAPER["with_friction"]["x_p"]["harmonics"][0]
-        pattern = (
-            ratio >= FRICTION_PEAK_FACTOR
-            and with_["y"][2] >= 10.0 * without["y"][2]
-            and x_paper / 3.0 <= with_["x"][0] <= 3.0 * x_paper
-        )
-        out.append(VariantResult(name, desc, without, with_, ratio, bool(pattern), method))
+        out.append(VariantResult(name, desc, friction_comparison(p.replace(**changes))))
     return out

@@ -22,13 +22,12 @@ from gearlib import (
     sliding_velocity,
 )
 from gearlib.figures._style import COLORS
-from gearlib.mesh import switching_times
+from gearlib.mesh import static_mesh_load, switching_times
 from gearlib.figures.friction import (
     friction_arms_figure,
     friction_force_torque_figure,
     friction_power_figure,
     friction_summary_figure,
-    reference_mesh_load,
     sliding_velocity_figure,
 )
 from gearlib.figures.geometry import geometry_table, meshing_schematic, parameter_table
@@ -354,7 +353,7 @@ def test_friction_figures_over_several_periods():
 
 def test_reference_load_is_static_load():
     # The static mesh load T_g / r_bg from Table 1: 29.2 N m / (32.5 mm cos 20 deg) = 956.1 N.
-    assert reference_mesh_load(DEFAULT) == pytest.approx(956.1, abs=0.05)
+    assert static_mesh_load(DEFAULT) == pytest.approx(956.1, abs=0.05)
 
 
 # --- Widgets --------------------------------------------------------------------------------------

@@ -26,6 +26,7 @@ from gearlib.figures.modes import (  # noqa: E402
     modes_vs_bearing_stiffness_figure,
 )
 from gearlib.modal import modal_analysis  # noqa: E402
+from gearlib.studies import bearing_stiffness_scan, mean_system_response  # noqa: E402
 from gearlib.widgets.modes import modes_widget  # noqa: E402
 
 from .figure_checks import line, measured_mesh_period, numbers, vlines, xy  # noqa: E402
@@ -124,7 +125,7 @@ def test_modal_table_rows(params: GearParameters) -> None:
 
 @pytest.mark.parametrize("quantity", ["displacement", "velocity", "acceleration"])
 def test_frequency_response_figure_defaults(params: GearParameters, quantity: str) -> None:
-    fig = frequency_response_figure(params, quantity)
+    fig = frequency_response_figure(mean_system_response(params), quantity)
     top, bottom = fig.axes
     assert top.get_yscale() == "log" and "per" not in top.get_ylabel()
     assert "Hz" in bottom.get_xlabel() and "N)" in top.get_ylabel()
@@ -140,7 +141,7 @@ _TEX = {"y_p": "$y_p$", "y_g": "$y_g$", "theta_p": "$\\theta_p$", "theta_g": "$\
                          ids=["default", "rigid bearings", "as-printed"])
 def test_frequency_response_figure_lines_are_the_frf(params: GearParameters, quantity: str, changes: dict) -> None:
     p = params.replace(**changes)
-    fig = frequency_response_figure(p, quantity)
+    fig = frequency_response_figure(mean_system_response(p), quantity)
     ma = modal_analysis(p)
     for ax, dofs in zip(fig.axes, _PANELS.values()):
         for dof in dofs:
@@ -161,7 +162,7 @@ def test_frequency_response_figure_lines_are_the_frf(params: GearParameters, qua
 def test_frequency_response_figures_differ_by_i_omega(params: GearParameters) -> None:
     # Three figures, one relation: |a| = 2 pi f |v| = (2 pi f)^2 |x|, for every DOF drawn.
     f = np.linspace(50.0, 3500.0, 120)
-    curves = {q: frequency_response_figure(params, q, frequency_hz=f)
+    curves = {q: frequency_response_figure(mean_system_response(params, f), q)
               for q in ("displacement", "velocity", "acceleration")}
     for panel, dofs in enumerate(_PANELS.values()):
         for dof in dofs:
@@ -184,7 +185,7 @@ def test_frequency_response_figures_differ_by_i_omega(params: GearParameters) ->
     ],
 )
 def test_frequency_response_figure_edges(params: GearParameters, changes: dict) -> None:
-    fig = frequency_response_figure(params.replace(**changes), "velocity", show_table=True)
+    fig = frequency_response_figure(mean_system_response(params.replace(**changes)), "velocity", show_table=True)
     assert len(fig.axes) == 3  # two plots and the table
     assert "mode" in fig.axes[2].texts[0].get_text()
 
@@ -192,21 +193,21 @@ def test_frequency_response_figure_edges(params: GearParameters, changes: dict) 
 @pytest.mark.parametrize("changes", [{}, {"k_bx": 1e6, "k_by": 1e6}])
 def test_frequency_response_figure_table_is_the_modal_table(params: GearParameters, changes: dict) -> None:
     p = params.replace(**changes)
-    table = frequency_response_figure(p, "velocity", show_table=True).axes[2].texts[0].get_text()
+    table = frequency_response_figure(mean_system_response(p), "velocity", show_table=True).axes[2].texts[0].get_text()
     for row in modal_table(modal_analysis(p)).splitlines()[:6]:
         assert row in table
 
 
 def test_frequency_response_figure_bad_input(params: GearParameters) -> None:
     with pytest.raises(ValueError, match="quantity"):
-        frequency_response_figure(params, "jerk")  # type: ignore[arg-type]
+        frequency_response_figure(mean_system_response(params), "jerk")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="frequency_hz"):
-        frequency_response_figure(params, "velocity", frequency_hz=[-1.0, 10.0])
+        mean_system_response(params, [-1.0, 10.0])
 
 
 def test_modes_vs_bearing_stiffness_lines(params: GearParameters) -> None:
     k = np.array([3e8, 1e7, 1e9, 5e7])  # unsorted on purpose
-    ax = modes_vs_bearing_stiffness_figure(params, k).axes[0]
+    ax = modes_vs_bearing_stiffness_figure(bearing_stiffness_scan(params, k)).axes[0]
     k_sorted = np.sort(k)
     expected = np.array([modal_analysis(params.replace(k_bx=v, k_by=v)).frequencies_hz() for v in k_sorted]).T
     grey = [ln for ln in ax.lines if ln.get_color() == "0.75"]
@@ -231,15 +232,17 @@ def test_modes_vs_bearing_stiffness_lines(params: GearParameters) -> None:
 
 def test_modes_vs_bearing_stiffness(params: GearParameters) -> None:
     k = np.logspace(7, 9, 5)
-    fig = modes_vs_bearing_stiffness_figure(params, k)
+    fig = modes_vs_bearing_stiffness_figure(bearing_stiffness_scan(params, k))
     ax = fig.axes[0]
     assert ax.get_xscale() == "log" and "N/m" in ax.get_xlabel() and "Hz" in ax.get_ylabel()
     # The x bearing mode of the pinion follows sqrt(k / m_p) exactly (x is decoupled without friction).
     xs = [m.frequency_hz for m in modal_analysis(params.replace(k_bx=1e9, k_by=1e9)).modes if m.dominant_dof == "x_p"]
     assert xs[0] == pytest.approx(np.sqrt(1e9 / params.m_p) / (2 * np.pi), rel=1e-6)
-    assert modes_vs_bearing_stiffness_figure(params, [1e12]) is not None
-    with pytest.raises(ValueError, match="k_values"):
-        modes_vs_bearing_stiffness_figure(params, [0.0, 1e8])
+    assert modes_vs_bearing_stiffness_figure(bearing_stiffness_scan(params, [1e12])) is not None
+    with pytest.raises(ValueError, match="k_bx"):
+        bearing_stiffness_scan(params, [0.0, 1e8])
+    with pytest.raises(ValueError, match="k_bx = k_by"):
+        modes_vs_bearing_stiffness_figure(bearing_stiffness_scan(params, [1e7, 1e8], [1e8, 1e8]))
 
 
 def test_modes_widget_redraws(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -262,12 +265,12 @@ def test_modes_widget_redraws(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 def test_frequency_response_figure_single_panel(params: GearParameters) -> None:
-    fig = frequency_response_figure(params, "acceleration", rotations=False, legend=False)
+    fig = frequency_response_figure(mean_system_response(params), "acceleration", rotations=False, legend=False)
     (ax,) = fig.axes
     assert ax.get_legend() is None and "s²" in ax.get_ylabel() and "Hz" in ax.get_xlabel()
 
 
 def test_frequency_response_figure_into_given_figure(params: GearParameters) -> None:
     fig = plt.figure(figsize=(6.0, 4.0))
-    assert frequency_response_figure(params, "displacement", fig=fig, rotations=False) is fig
+    assert frequency_response_figure(mean_system_response(params), "displacement", fig=fig, rotations=False) is fig
     assert len(fig.axes) == 1 and "m/N" in fig.axes[0].get_ylabel()

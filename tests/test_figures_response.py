@@ -428,13 +428,14 @@ def shown(monkeypatch):
 def solved(monkeypatch):
     """Record the parameter sets the widgets solve for."""
     params = []
-    real = widget_response.periodic_steady_state
+    real = widget_response.friction_comparison
 
     def spy(p, **kw):
-        params.append(p)
-        return real(p, **kw)
+        comparison = real(p, **kw)
+        params.extend([comparison.without.params, comparison.with_.params])
+        return comparison
 
-    monkeypatch.setattr(widget_response, "periodic_steady_state", spy)
+    monkeypatch.setattr(widget_response, "friction_comparison", spy)
     return params
 
 

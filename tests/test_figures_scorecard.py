@@ -26,6 +26,8 @@ from gearlib.figures.scorecard import (
     variant_table,
 )
 from gearlib.periodic import ParametricInstabilityError, periodic_steady_state
+from gearlib.identification import identification_study
+from gearlib.studies import FrictionComparison, damping_study
 from gearlib.scorecard import FIGURES, ScoreRow, score_rows
 from gearlib.variants import VARIANTS, VariantResult, friction_variant_study
 from gearlib.widgets.variants import linear_variants, variant_figure, variant_widget
@@ -78,7 +80,7 @@ def test_scorecard_table_has_a_line_per_row(rows):
     for r, line in zip(rows, lines[2:]):
         assert r.quantity in line and r.verdict in line
     # A row the paper reports as zero has no ratio.
-    zero = ScoreRow("X thing", 0.0, 0.0, None, "reproduced", "a | b")
+    zero = ScoreRow("x_thing", "X thing", 0.0, 0.0, None, "reproduced", "a | b")
     assert "| -- |" in scorecard_table([zero]) and "a \\| b" in scorecard_table([zero])
 
 
@@ -139,10 +141,25 @@ def test_figure_table_lists_every_figure():
     assert "{doc}" not in figure_table(links=False)
 
 
+class _FakeResponse:
+    """Stands for a steady state with given peaks and harmonics (the Response protocol)."""
+
+    exact = True
+
+    def __init__(self, y_peak, x_peak, y, x):
+        self.params, self.y_peak, self.x_peak, self.y, self.x = DEFAULT, y_peak, x_peak, y, x
+
+    def peak_of(self, dof, n_periods=None):
+        return self.y_peak if dof == "y_p" else self.x_peak
+
+    def harmonic_amplitudes(self, dof, orders=3, n_periods=None):
+        return np.array(self.y if dof == "y_p" else self.x)[:orders]
+
+
 def _fake_result(name, y0, y1):
-    side = {"y_peak": y0, "x_peak": 0.0, "y": [1.0, 2.0, 3.0], "x": [0.0, 0.0, 0.0]}
-    other = {"y_peak": y1, "x_peak": 5.0, "y": [1.0, 2.0, 30.0], "x": [400.0, 1.0, 1.0]}
-    return VariantResult(name, "a test", side, other, y1 / y0, True, "periodic")
+    side = _FakeResponse(y0, 0.0, [1.0, 2.0, 3.0], [0.0, 0.0, 0.0])
+    other = _FakeResponse(y1, 5.0, [1.0, 2.0, 30.0], [400.0, 1.0, 1.0])
+    return VariantResult(name, "a test", FrictionComparison(DEFAULT, side, other, "periodic"))
 
 
 def test_variant_table_rows():
@@ -220,7 +237,7 @@ def test_paper_vs_ours_points(rows, ours):
 def test_identification_figure_data():
     k_by = np.logspace(6, 10, 9)[::-1]  # unsorted on purpose
     grid = np.logspace(6, 10, 4)
-    fig = identification_figure(k_by_values=k_by, k_grid=grid)
+    fig = identification_figure(identification_study(DEFAULT, k_by_values=k_by, k_grid=grid))
     ax1, ax2 = fig.axes[:2]
     expected = np.array([modal_analysis(DEFAULT.replace(k_by=float(k))).frequencies_hz() for k in np.sort(k_by)])
     for j in range(5):
@@ -253,25 +270,25 @@ def test_identification_figure_data():
 
 
 def test_identification_figure_small_grid():
-    fig = identification_figure(k_by_values=np.logspace(6, 10, 9), k_grid=np.logspace(6, 10, 4))
+    fig = identification_figure(identification_study(DEFAULT, np.logspace(6, 10, 9), np.logspace(6, 10, 4)))
     assert isinstance(fig, Figure)
     ax1 = fig.axes[0]
     assert "N/m" in ax1.get_xlabel() and "Hz" in ax1.get_ylabel()
     assert len([line for line in ax1.lines if len(line.get_xdata()) == 9]) == 5  # five modes
     with pytest.raises(ValueError, match="k_by_values"):
-        identification_figure(k_by_values=[1e7])
+        identification_study(DEFAULT, k_by_values=[1e7])
     with pytest.raises(ValueError, match="k_grid"):
-        identification_figure(k_grid=[-1.0, 1e7])
+        identification_study(DEFAULT, k_grid=[-1.0, 1e7])
 
 
 def test_damping_assumption_figure_small_sweep():
-    fig = damping_assumption_figure(zeta_values=[0.05, 0.1], forms=("as-printed",))
+    fig = damping_assumption_figure(damping_study(DEFAULT, [0.05, 0.1], forms=("as-printed",)))
     assert isinstance(fig, Figure) and len(fig.axes) == 2
     assert all("m/s$^2$" in ax.get_ylabel() for ax in fig.axes)
     with pytest.raises(ValueError, match="forms"):
-        damping_assumption_figure(zeta_values=[0.1], forms=("bogus",))
-    with pytest.raises(ValueError, match="zeta_values"):
-        damping_assumption_figure(zeta_values=[0.0])
+        damping_study(DEFAULT, [0.1], forms=("bogus",))
+    with pytest.raises(ValueError, match="zetas"):
+        damping_study(DEFAULT, [0.0])
 
 
 @pytest.mark.parametrize("p, zetas, forms", [
@@ -282,7 +299,7 @@ def test_damping_assumption_figure_small_sweep():
      ("equivalent-mass", "as-printed")),
 ], ids=["default", "gaps"])
 def test_damping_assumption_figure_lines(p, zetas, forms):
-    ax1, ax2 = damping_assumption_figure(p, zeta_values=zetas, forms=forms).axes
+    ax1, ax2 = damping_assumption_figure(damping_study(p, zetas, forms=forms)).axes
     n_gaps = 0
     for form in forms:
         for mu0, case in ((0.0, "without"), (p.mu0, "with")):

@@ -1,7 +1,7 @@
 """Figures of the chapter "Sliding friction": arms, sliding velocity, friction force/torques, power.
 
 All curves are on the nominal motion over whole mesh periods, with a constant reference mesh load
-(by default the static load N = T_g / r_bg, see :func:`reference_mesh_load`). The force and torque
+(by default the static load N = T_g / r_bg, see :func:`gearlib.mesh.static_mesh_load`). The force and torque
 curves are the paper's Figs. 3a and 3b.
 """
 
@@ -24,12 +24,11 @@ from ..friction import (
     sliding_velocity,
 )
 from ..geometry import gear_geometry
-from ..mesh import contact_positions, mesh_segments, switching_times
+from ..mesh import contact_positions, mesh_segments, static_mesh_load, switching_times
 from ..parameters import GearParameters
 from ._style import COLORS, LABELS, new_axes, new_figure
 
 __all__ = [
-    "reference_mesh_load",
     "friction_arms_figure",
     "sliding_velocity_figure",
     "friction_force_torque_figure",
@@ -39,11 +38,6 @@ __all__ = [
 
 PAIR_STYLES = ({"ls": "-", "lw": 2.0}, {"ls": "--", "lw": 2.0})
 MM = 1e3
-
-
-def reference_mesh_load(p: GearParameters) -> float:
-    """The constant reference mesh load of the figures: the static load N = T_g / r_bg, N."""
-    return p.T_g / gear_geometry(p).r_bg
 
 
 def _time(p: GearParameters, n_periods: float, n: int = 2001) -> tuple[NDArray[np.float64], float]:
@@ -168,7 +162,7 @@ def friction_force_torque_figure(
     The paper's Figs. 3a and 3b, for a constant mesh load ``mesh_force`` (default: the static load
     T_g / r_bg), shared equally by the pairs in contact.
     """
-    N = reference_mesh_load(p) if mesh_force is None else float(mesh_force)
+    N = static_mesh_load(p) if mesh_force is None else float(mesh_force)
     t, T = _time(p, n_periods)
     ff = friction_force(t, N, p)
     t_fp, t_fg = friction_torques(t, N, p)
@@ -199,7 +193,7 @@ def friction_power_figure(
     """
     if mesh_force is not None and not (math.isfinite(mesh_force) and mesh_force > 0):
         raise ValueError(f"mesh_force={mesh_force!r} must be a positive force in N")
-    N = reference_mesh_load(p) if mesh_force is None else float(mesh_force)
+    N = static_mesh_load(p) if mesh_force is None else float(mesh_force)
     t, T = _time(p, n_periods)
     fig, ax = new_axes(ax, figsize=(7.0, 3.4))
     x = t / T
@@ -223,7 +217,7 @@ def friction_summary_figure(p: GearParameters, n_periods: float = 1.0, mesh_forc
 
     Kept light (two panels, no legend) so that a widget redraw stays fast.
     """
-    N = reference_mesh_load(p) if mesh_force is None else float(mesh_force)
+    N = static_mesh_load(p) if mesh_force is None else float(mesh_force)
     t, T = _time(p, n_periods, n=801)
     ff = friction_force(t, N, p)
     pf = friction_power(t, N, p)

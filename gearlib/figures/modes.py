@@ -1,14 +1,14 @@
 """Figures of the chapter on the linear modes: modal table, frequency responses (the paper's Figs. 5
 and 6) and the natural frequencies against the bearing stiffness.
 
-Everything is computed by :func:`gearlib.modal.modal_analysis` and
-:func:`gearlib.modal.frequency_response` on the mean system (K_m = eps k_pair, no friction); these
-functions only arrange and draw the results.
+Everything is computed by the studies :func:`gearlib.studies.mean_system_response` and
+:func:`gearlib.studies.bearing_stiffness_scan` on the mean system (K_m = eps k_pair, no friction);
+these functions only arrange and draw their results.
 """
 
 from __future__ import annotations
 
-from typing import Literal, Sequence
+from typing import Literal
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -17,13 +17,12 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import LogFormatter, LogLocator, MaxNLocator, NullLocator
 from matplotlib.transforms import blended_transform_factory
-from numpy.typing import ArrayLike
 
 from ..equations import DOF_NAMES
 from ..geometry import gear_geometry
-from ..modal import ModalAnalysis, frequency_response, modal_analysis
-from ..parameters import GearParameters
+from ..modal import ModalAnalysis
 from ..paper import PAPER
+from ..studies import MeanSystemResponse, StiffnessScan
 from ._style import COLORS, LABELS, new_axes
 
 __all__ = ["modal_table", "frequency_response_figure", "modes_vs_bearing_stiffness_figure"]
@@ -37,9 +36,6 @@ _DOF_COLORS = {
     "theta_p": COLORS["pinion"], "theta_g": COLORS["gear"], "y_p": COLORS["pinion"], "y_g": COLORS["gear"],
     "x_p": COLORS["without"], "x_g": COLORS["with"],
 }
-#: Damping ratio at or below which a mode counts as undamped (its peak is unbounded).
-_UNDAMPED = 1e-6
-
 _UNITS = {  # (translation unit, rotation unit) per N of mesh force
     "displacement": ("m/N", "rad/N"),
     "velocity": ("m/(s N)", "rad/(s N)"),
@@ -99,9 +95,8 @@ def _mark_frequencies(ax: Axes, ma: ModalAnalysis, gmf_hz: float, f_max: float, 
 
 
 def frequency_response_figure(
-    p: GearParameters,
+    study: MeanSystemResponse,
     quantity: Quantity = "velocity",
-    frequency_hz: ArrayLike | None = None,
     *,
     fig: Figure | None = None,
     rotations: bool = True,
@@ -111,33 +106,21 @@ def frequency_response_figure(
 ) -> Figure:
     """Response of the mean system to a harmonic unit mesh force (the paper's Fig. 5 or Fig. 6).
 
-    Top: |y_p|, |y_g| per N; bottom (if ``rotations``): |theta_p|, |theta_g| per N, both on a log
-    scale against the frequency (Hz). Marked: our natural frequencies (numbered; x modes sparsely
-    dotted), the paper's 921.5 Hz and 1255 Hz, GMF and 2xGMF. The x responses are zero in the mean
-    system (no friction couples x to the mesh) and are not drawn. ``frequency_hz`` defaults to
-    10-4000 Hz (the natural frequencies are added to the grid so that the peaks are resolved). With
-    ``show_table`` the modal table is printed beside the plots; ``legend=False`` leaves the legends
-    out (the modes widget does, to redraw faster). ``fig``: an empty figure to draw into
-    (a new one of ``figsize`` inches if None).
+    ``study`` is :func:`gearlib.studies.mean_system_response`. Top: |y_p|, |y_g| per N; bottom (if
+    ``rotations``): |theta_p|, |theta_g| per N, both on a log scale against the frequency (Hz).
+    Marked: our natural frequencies (numbered; x modes sparsely dotted), the paper's two reported
+    frequencies, GMF and 2xGMF. The x responses are zero in the mean system (no friction couples x to
+    the mesh) and are not drawn. With ``show_table`` the modal table is printed beside the plots;
+    ``legend=False`` leaves the legends out (the modes widget does, to redraw faster). ``fig``: an
+    empty figure to draw into (a new one of ``figsize`` inches if None).
     """
     if quantity not in _UNITS:
         raise ValueError(f"quantity={quantity!r} is invalid: valid values are 'displacement', 'velocity', "
                          "'acceleration'")
-    ma = modal_analysis(p)
-    if frequency_hz is None:
-        grid = np.linspace(10.0, 4000.0, 800)
-        # Damped peaks are resolved by adding the natural frequencies to the grid; an undamped mode
-        # has no finite peak, so its frequency (and any grid point on it) is left out instead.
-        undamped = np.array([m.frequency_hz for m in ma.modes if m.damping_ratio <= _UNDAMPED])
-        if undamped.size:
-            grid = grid[np.all(np.abs(grid[:, None] / undamped[None, :] - 1.0) > _UNDAMPED, axis=1)]
-        inside = [m.frequency_hz for m in ma.modes if grid[0] < m.frequency_hz < grid[-1] and m.damping_ratio > _UNDAMPED]
-        f = np.unique(np.concatenate([grid, inside]))
-    else:
-        f = np.asarray(frequency_hz, dtype=float)
-    fr = frequency_response(p, f)  # validates the frequencies
+    ma, fr = study.modal, study.response
+    f = fr.frequency_hz
     data = getattr(fr, quantity)
-    g = gear_geometry(p)
+    g = gear_geometry(study.params)
 
     n_rows = 2 if rotations else 1
     if fig is None:
@@ -189,6 +172,7 @@ def frequency_response_figure(
                         ncols=2)
     axes[-1].set_xlabel(LABELS["f_hz"])
     kind = {"displacement": "Displacement", "velocity": "Velocity", "acceleration": "Acceleration"}[quantity]
+    p = study.params
     axes[0].set_title(f"{kind} per N of harmonic mesh force (k_bx = {p.k_bx:.3g} N/m, k_by = {p.k_by:.3g} N/m)",
                       fontsize=9, pad=12)
     if tab is not None:
@@ -198,26 +182,22 @@ def frequency_response_figure(
     return fig
 
 
-def modes_vs_bearing_stiffness_figure(
-    p: GearParameters, k_values: Sequence[float] | ArrayLike, *, ax: Axes | None = None
-) -> Figure:
+def modes_vs_bearing_stiffness_figure(scan: StiffnessScan, *, ax: Axes | None = None) -> Figure:
     """Natural frequencies of the mean system against the bearing stiffness k_b = k_bx = k_by.
 
-    One :func:`~gearlib.modal.modal_analysis` per value of ``k_values`` (N/m, positive); each mode is
-    drawn as a point coloured by its dominant DOF, the modes of the same rank joined by a thin line.
-    The paper's two reported frequencies (921.5 Hz, 1255 Hz) are horizontal lines; ``p``'s own k_bx
-    and k_by are dotted vertical lines.
+    ``scan`` is :func:`gearlib.studies.bearing_stiffness_scan` along k_bx = k_by. Each mode is drawn
+    as a point coloured by its dominant DOF, the modes of the same rank joined by a thin line. The
+    paper's two reported frequencies are horizontal lines; the base parameters' own k_bx and k_by are
+    dotted vertical lines.
     """
-    k = np.asarray(k_values, dtype=float).ravel()
-    if k.size < 1 or not np.all(np.isfinite(k)) or np.any(k <= 0):
-        raise ValueError("k_values must be positive finite bearing stiffnesses (N/m)")
-    k = np.sort(k)
-    analyses = [modal_analysis(p.replace(k_bx=float(v), k_by=float(v))) for v in k]
-    n_modes = max(len(a.modes) for a in analyses)
-    freq = np.full((n_modes, k.size), np.nan)
-    for j, a in enumerate(analyses):
-        for i, m in enumerate(a.modes):
-            freq[i, j] = m.frequency_hz
+    if not np.array_equal(scan.k_bx, scan.k_by):
+        raise ValueError("scan must run along k_bx = k_by (bearing_stiffness_scan(p, k_values))")
+    order = np.argsort(scan.k_bx)
+    k = scan.k_bx[order]
+    analyses = [scan.analyses[j] for j in order]
+    freq = scan.frequencies_hz()[order].T
+    n_modes = freq.shape[0]
+    p = scan.params
     fig, ax = new_axes(ax, figsize=(7.5, 4.2))
     for i in range(n_modes):
         ax.plot(k, freq[i], color="0.75", lw=0.8, zorder=1)

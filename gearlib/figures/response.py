@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any, Union
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -25,7 +25,7 @@ from ..geometry import gear_geometry
 from ..periodic import SteadyState
 from ..paper import PAPER
 from ..simulation import TimeResponse
-from ..spectra import amplitude_spectrum, harmonic_amplitudes
+from ..studies import Response
 from ._style import COLORS, LABELS, new_axes, new_figure
 
 __all__ = [
@@ -37,7 +37,7 @@ __all__ = [
     "message_figure",
 ]
 
-Result = Union[SteadyState, TimeResponse]
+Result = Response  # a SteadyState or a TimeResponse (gearlib.studies.Response)
 MS = 1e3  # s -> ms
 _DOF_LABEL = {"y_p": LABELS["a_y"], "x_p": LABELS["a_x"]}
 _DOF_SHORT = {"y_p": "Y", "x_p": "X"}
@@ -49,9 +49,9 @@ _PLAIN = {"t_ms": "time t (ms)", "f_hz": "frequency f (Hz)",
 
 # --- small helpers (presentation only) ----------------------------------------------------------
 def _check_result(result: object, name: str) -> Result:
-    if not isinstance(result, (SteadyState, TimeResponse)):
+    if not isinstance(result, Response):
         raise ValueError(f"{name} must be a SteadyState or a TimeResponse, got {type(result).__name__}")
-    return result  # type: ignore[return-value]
+    return result
 
 
 def _check_dofs(dofs: Sequence[str]) -> tuple[str, ...]:
@@ -103,37 +103,17 @@ def _case_title(result: Result) -> str:
 
 def _steady_series(result: Result, dof: str, n_periods: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Times (s, from the start of a mesh cycle) and accelerations of ``n_periods`` steady periods."""
-    i = DOF_NAMES.index(dof)
-    T = gear_geometry(result.params).mesh_period
-    if isinstance(result, SteadyState):
-        t = (result.t[None, :] + T * np.arange(n_periods)[:, None]).ravel()
-        a = np.tile(result.acceleration[i], n_periods)
-        return np.append(t, n_periods * T), np.append(a, result.acceleration[i, 0])
-    sl = result.steady_window(n_periods)
-    t = result.t[sl.start:sl.stop + 1]
-    return t - T * math.floor(t[0] / T + 1e-9), result.acceleration[i, sl.start:sl.stop + 1]
+    return result.steady_series(dof, n_periods)
 
 
 def _spectrum_lines(result: Result, dof: str, n_periods: int, orders: int) -> tuple[NDArray, NDArray]:
     """(frequency Hz, amplitude) of a result's lines: FFT bins of a run, or exact harmonics."""
-    i = DOF_NAMES.index(dof)
-    if isinstance(result, SteadyState):
-        gmf = gear_geometry(result.params).gmf_hz
-        k = np.arange(1, min(orders, result.harmonics.shape[1]) + 1)
-        return k * gmf, result.harmonic_amplitudes(dof, int(k[-1]))
-    sl = result.steady_window(n_periods)
-    spec = amplitude_spectrum(result.acceleration[i, sl], result.t[1] - result.t[0])
-    return spec.frequency_hz, spec.amplitude
+    return result.spectrum_lines(dof, orders, n_periods=n_periods)
 
 
 def _harmonics(result: Result, dof: str, orders: int, n_periods: int) -> NDArray[np.float64]:
-    """Amplitudes at 1..orders x GMF: exact (SteadyState) or from the FFT of the steady window."""
-    if isinstance(result, SteadyState):
-        return result.harmonic_amplitudes(dof, orders)
-    sl = result.steady_window(n_periods)
-    i = DOF_NAMES.index(dof)
-    gmf = gear_geometry(result.params).gmf_hz
-    return harmonic_amplitudes(result.acceleration[i, sl], result.t[1] - result.t[0], gmf, orders)
+    """Amplitudes at 1..orders x GMF: exact (steady state) or from the FFT of the steady window."""
+    return result.harmonic_amplitudes(dof, orders, n_periods=n_periods)
 
 
 def _paper_value(case: str, dof: str) -> dict | None:
@@ -142,10 +122,8 @@ def _paper_value(case: str, dof: str) -> dict | None:
 
 # --- time domain ---------------------------------------------------------------------------------
 def _peak(result: Result, dof: str, n_periods: int) -> float:
-    """Peak |a|: the solver's (with the one-sided limits at the jumps) or the run window's maximum."""
-    if isinstance(result, SteadyState):
-        return result.peak_of(dof)
-    return float(np.max(np.abs(_steady_series(result, dof, n_periods)[1])))
+    """Peak |a| in the steady part: the orbit's (with the one-sided limits at the jumps) or the run's."""
+    return result.peak_of(dof, n_periods=n_periods)
 
 
 def _panel_grid(
@@ -322,7 +300,7 @@ def spectrum_figure(
             ax = axes[row, col]
             f, amp = _spectrum_lines(res, dof, n_periods, orders)
             keep = f <= f_max
-            label = (f"FFT of the time integration, {n_periods} periods" if isinstance(res, TimeResponse)
+            label = (f"FFT of the time integration, {n_periods} periods" if not res.exact
                      else "periodic solver, exact lines")
             ax.vlines(f[keep], 0.0, amp[keep], color=COLORS[case], lw=1.6, label=label)
             if exact is not None:

@@ -9,8 +9,8 @@ the rows of :func:`gearlib.scorecard.score_rows`, :func:`figure_table` the list
 (:func:`damping_assumption_figure`), and one variant's steady state next to the paper's numbers
 (:func:`variant_response_figure`, also the widget's figure).
 
-Sweeps here are loops over gearlib's solvers (``modal_analysis`` ~1 ms, ``periodic_steady_state``
-tens of ms per call); nothing of the model is computed in this module.
+The figures draw the results of studies (:func:`gearlib.identification.identification_study`,
+:func:`gearlib.studies.damping_study`); nothing of the model is computed in this module.
 """
 
 from __future__ import annotations
@@ -22,16 +22,14 @@ from typing import Any
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from numpy.typing import ArrayLike, NDArray
 
 from ..equations import DOF_NAMES
 from ..geometry import gear_geometry
-from ..identification import highest_mode_bound_hz
-from ..modal import modal_analysis
-from ..parameters import GearParameters
-from ..periodic import ParametricInstabilityError, SteadyState, periodic_steady_state
+from ..identification import IdentificationStudy
+from ..periodic import SteadyState
 from ..paper import PAPER
 from ..scorecard import FIGURES, ScoreRow
+from ..studies import DampingStudy
 from ._style import COLORS, LABELS, new_axes, new_figure
 
 __all__ = [
@@ -209,35 +207,18 @@ def paper_vs_ours_figure(rows: Sequence[ScoreRow], *, ax: Axes | None = None) ->
 
 
 # --- identification of the bearing stiffness -----------------------------------------------------
-def _positive_grid(values: ArrayLike | None, default: NDArray[np.float64], name: str) -> NDArray[np.float64]:
-    v = default if values is None else np.asarray(values, dtype=float).ravel()
-    if v.size < 2 or not np.all(np.isfinite(v)) or np.any(v <= 0):
-        raise ValueError(f"{name} must hold at least two positive, finite stiffness values in N/m")
-    return np.sort(v)
+def identification_figure(study: IdentificationStudy, *, fig: Figure | None = None) -> Figure:
+    """What the paper's two reported frequencies say about the bearing stiffness it does not give.
 
-
-def identification_figure(
-    p: GearParameters | None = None,
-    k_by_values: ArrayLike | None = None,
-    k_grid: ArrayLike | None = None,
-    *,
-    fig: Figure | None = None,
-) -> Figure:
-    """What the paper's 921.5 Hz and 1255 Hz say about the bearing stiffness it does not give.
-
-    Left: the five natural frequencies of the mean system against k_by at the fixed k_bx of ``p``
-    (log axis, default 1e6-1e10 N/m), with the paper's two frequencies, the interlacing bound on the
-    highest mode and the book's k_by. Right: the highest natural frequency over a square grid of
-    (k_bx, k_by) (``k_grid``, default 1e6-1e10 N/m, 17 points a side), its smallest value marked: it
-    never comes down to 1255 Hz.
+    ``study`` is :func:`gearlib.identification.identification_study`. Left: the five natural
+    frequencies of the mean system against k_by at the fixed k_bx (log axes), with the paper's two
+    frequencies, the interlacing bound on the highest mode and the book's k_by. Right: the highest
+    natural frequency over the square (k_bx, k_by) grid, its smallest value marked: it never comes
+    down to the paper's "fifth mode".
     """
-    p = GearParameters() if p is None else p
-    k_by = _positive_grid(k_by_values, np.logspace(6, 10, 121), "k_by_values")
-    grid = _positive_grid(k_grid, np.logspace(6, 10, 17), "k_grid")
-    bound = highest_mode_bound_hz(p)
-    freqs = np.array([modal_analysis(p.replace(k_by=float(k))).frequencies_hz() for k in k_by])
-    top = np.array([[modal_analysis(p.replace(k_bx=float(kx), k_by=float(ky))).frequencies_hz()[-1]
-                     for kx in grid] for ky in grid])
+    p, bound = study.params, study.bound_hz
+    k_by, freqs = study.line.k_by, study.line.frequencies_hz()
+    grid, top = study.grid, study.grid_highest_hz
     fig, (ax1, ax2) = new_figure(1, 2, figsize=(11.0, 4.4), fig=fig, width_ratios=(1.25, 1.0))
     mode_colors = ["#1f77b4", "#9467bd", "#2ca02c", "#8c564b", "#e377c2"]
     for j in range(freqs.shape[1]):
@@ -275,43 +256,23 @@ def identification_figure(
 
 
 # --- damping assumptions -------------------------------------------------------------------------
-def damping_assumption_figure(
-    p: GearParameters | None = None,
-    zeta_values: ArrayLike | None = None,
-    forms: Sequence[str] = ("equivalent-mass", "as-printed"),
-    *,
-    fig: Figure | None = None,
-) -> Figure:
+def damping_assumption_figure(study: DampingStudy, *, fig: Figure | None = None) -> Figure:
     """The Y response against the assumed mesh damping ratio, for each damping form, with the paper's.
 
-    Left: peak Y acceleration; right: Y amplitude at 3 x GMF; solid without friction (mu0 = 0),
-    dashed with ``p.mu0``. Grey: the paper's values (dotted: its "more than twice" lower bound).
-    Points without a stable steady state are left out (gaps in the lines).
+    ``study`` is :func:`gearlib.studies.damping_study`. Left: peak Y acceleration; right: Y amplitude
+    at 3 x GMF; solid without friction (mu0 = 0), dashed with the study's mu0. Grey: the paper's
+    values (dotted: its "more than twice" lower bound). Points without a stable steady state are left
+    out (gaps in the lines).
     """
-    p = GearParameters() if p is None else p
-    zetas = np.linspace(0.02, 0.2, 10) if zeta_values is None else np.asarray(zeta_values, dtype=float).ravel()
-    if zetas.size < 1 or not np.all(np.isfinite(zetas)) or np.any(zetas <= 0):
-        raise ValueError("zeta_values must hold positive, finite damping ratios")
-    forms = tuple(forms)
-    valid = ("equivalent-mass", "as-printed")
-    if not forms or any(f not in valid for f in forms):
-        raise ValueError(f"forms={forms!r} is invalid: valid values are {', '.join(valid)}")
+    p, zetas = study.params, study.zetas
     fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 3.8), fig=fig)
     form_colors = {"equivalent-mass": COLORS["pinion"], "as-printed": COLORS["gear"]}
-    iy = DOF_NAMES.index("y_p")
-    for form in forms:
-        for mu0, ls, case in ((0.0, "-", "without"), (p.mu0, "--", "with")):
-            peak, third = np.full(zetas.size, np.nan), np.full(zetas.size, np.nan)
-            for n, z in enumerate(zetas):
-                try:
-                    ss = periodic_steady_state(p.replace(zeta_mesh=float(z), damping_form=form, mu0=mu0))
-                except ParametricInstabilityError:
-                    continue
-                peak[n] = ss.peak[iy]
-                third[n] = ss.harmonic_amplitudes("y_p", 3)[2]
+    for form in study.forms:
+        peaks, thirds = study.peaks(form), study.harmonic(form, 3)
+        for k, (ls, case) in enumerate((("-", "without"), ("--", "with"))):
             label = f"{form}, {case} friction"
-            ax1.plot(zetas, peak, ls, color=form_colors[form], marker="o", ms=3.5, label=label)
-            ax2.plot(zetas, third, ls, color=form_colors[form], marker="o", ms=3.5, label=label)
+            ax1.plot(zetas, peaks[k], ls, color=form_colors[form], marker="o", ms=3.5, label=label)
+            ax2.plot(zetas, thirds[k], ls, color=form_colors[form], marker="o", ms=3.5, label=label)
     w0, w1 = PAPER["without_friction"]["y_p"], PAPER["with_friction"]["y_p"]
     ax1.axhline(w0["peak"], color=COLORS["paper"], ls="-", lw=1.0, label=f"paper, without: {w0['peak']:.0f}")
     ax1.axhline(w1["peak"], color=COLORS["paper"], ls=":", lw=1.2, label=f"paper, with: more than {w1['peak']:.0f}")

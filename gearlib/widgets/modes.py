@@ -8,7 +8,7 @@ import ipywidgets as w
 from matplotlib.figure import Figure
 
 from ..figures.modes import Quantity, frequency_response_figure, modal_table
-from ..modal import modal_analysis
+from ..studies import mean_system_response
 from ..parameters import GearParameters
 from ._base import parameter_widget
 
@@ -39,8 +39,9 @@ def modes_widget(base: GearParameters | None = None, quantity: Quantity = "accel
     table = w.HTML(layout=w.Layout(min_width="300px"))
 
     def draw(p: GearParameters) -> Figure:
-        table.value = "<b>Modes of the mean system</b><pre>" + modal_table(modal_analysis(p)) + "</pre>"
-        return frequency_response_figure(p, quantity, rotations=False, legend=False, figsize=(7.0, 3.6))
+        study = mean_system_response(p)
+        table.value = "<b>Modes of the mean system</b><pre>" + modal_table(study.modal) + "</pre>"
+        return frequency_response_figure(study, quantity, rotations=False, legend=False, figsize=(7.0, 3.6))
 
     box = parameter_widget(controls, draw, base)
     controls_row, status, out = box.children

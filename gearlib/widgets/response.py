@@ -28,7 +28,8 @@ from matplotlib.figure import Figure
 from ..figures.response import harmonic_bars_figure, message_figure
 from ..figures.response_views import SpectrumView, TimeResponseView
 from ..parameters import GearParameters
-from ..periodic import ParametricInstabilityError, SteadyState, periodic_steady_state
+from ..periodic import ParametricInstabilityError, SteadyState
+from ..studies import balance_load, friction_comparison
 from ._base import parameter_widget
 
 __all__ = ["time_response_widget", "spectra_widget"]
@@ -51,19 +52,19 @@ def _controls(base: GearParameters) -> dict[str, w.ValueWidget]:
 def _steady_pair_widget(
     draw_pair: Callable[[SteadyState, SteadyState], Figure], base: GearParameters | None
 ) -> w.VBox:
-    """parameter_widget with the T_g coupling and the instability message (HTML above the figure)."""
+    """parameter_widget with the load following the motor torque (:func:`gearlib.studies.balance_load`)
+    and the instability message (HTML above the figure)."""
     base = GearParameters() if base is None else base
     message = w.HTML()
 
     def draw(p: GearParameters) -> Figure:
-        p = p.replace(T_g=base.T_g * p.T_p / base.T_p)
         try:
-            pair = (periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p))
+            comparison = friction_comparison(balance_load(p, base))
         except ParametricInstabilityError as exc:
             message.value = f"<b>No steady state:</b> {escape(str(exc))}."
             return message_figure(f"No steady state for these parameters:\n{exc}.")
         message.value = ""
-        return draw_pair(*pair)
+        return draw_pair(comparison.without, comparison.with_)
 
     box = parameter_widget(_controls(base), draw, base)
     controls, status, out = box.children

@@ -23,7 +23,8 @@ from ..figures._style import fixed_margin_figure
 from ..figures.response import message_figure
 from ..figures.scorecard import variant_response_figure
 from ..parameters import GearParameters
-from ..periodic import ParametricInstabilityError, periodic_steady_state
+from ..periodic import ParametricInstabilityError
+from ..studies import friction_comparison
 from ..variants import VARIANTS
 from ._base import show_figure
 
@@ -45,9 +46,9 @@ def variant_figure(name: str, mu0: float, base: GearParameters | None = None) ->
     p = base.replace(**changes).replace(mu0=mu0)
     if not p.friction_is_piecewise_affine:
         raise ValueError(f"variant={name!r} is nonlinear (time integration only); choose a linear variant")
-    without, with_ = periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p)
+    comparison = friction_comparison(p)
     fig = fixed_margin_figure((10.0, 5.4), left=0.08, right=0.98, bottom=0.1, top=0.93, hspace=0.15, wspace=0.25)
-    return variant_response_figure(without, with_, title=f"{name}: {desc}", fig=fig)
+    return variant_response_figure(comparison.without, comparison.with_, title=f"{name}: {desc}", fig=fig)
 
 
 def variant_widget(base: GearParameters | None = None) -> w.VBox:
