@@ -89,109 +89,36 @@ class SymbolicModel:
 
 @lru_cache(maxsize=1)
 def derive_equations() -> SymbolicModel:
-    """Derive the equations of motion (runs once per process; takes about a second)."""
+    """Derive the equations of motion (runs once per process; takes about a second).
+
+    The steps, each a function below: the symbols (:func:`_symbols`), the free bodies of the two
+    wheels (:func:`_free_bodies`), the friction power on the nominal motion, the matrices M, C, K, f in
+    the deviations from the nominal rotation (:func:`_second_order_form`), the reduced positions
+    (:func:`_reduced_positions`) and the first-order forms with the mesh-force rows.
+    """
     import sympy as sp
 
-    t = sp.Symbol("t", real=True)
-    # Constant parameters (per-wheel bearing constants, as in the paper's Fig. 4 notation).
-    I_p, I_g, m_p, m_g = sp.symbols("I_p I_g m_p m_g", positive=True)
-    r_bp, r_bg = sp.symbols("r_bp r_bg", positive=True)
-    k_xp, k_yp, k_xg, k_yg = sp.symbols("k_xp k_yp k_xg k_yg", positive=True)
-    c_xp, c_yp, c_xg, c_yg = sp.symbols("c_xp c_yp c_xg c_yg", nonnegative=True)
-    T_p0, T_g, k_fb, omega_p = sp.symbols("T_p0 T_g k_fb omega_p", real=True)
-    sigma = sp.Symbol("sigma", real=True)  # sign of the gear's friction torque
-    # Time-varying coefficients: functions of t only (nominal mesh kinematics).
-    K_m, C_m, mu, a_p, a_g = sp.symbols("K_m C_m mu a_p a_g", real=True)
-
-    theta_p, theta_g, y_p, y_g, x_p, x_g = (sp.Function(n, real=True)(t) for n in DOF_NAMES)
-    coords = (theta_p, theta_g, y_p, y_g, x_p, x_g)
-    d = lambda e: sp.diff(e, t)  # noqa: E731
-
-    delta = r_bp * theta_p - r_bg * theta_g + y_p - y_g
-    N = K_m * delta + C_m * d(delta)
-    F_f, T_fp, T_fg = mu * N, a_p * N, a_g * N
-    T_motor = T_p0 + k_fb * (omega_p - d(theta_p))
-
-    # Free bodies: the mesh force pushes the pinion towards -y and the gear towards +y and resists the
-    # pinion's rotation; friction acts along x (+ on the pinion) and its torque is derived in
-    # gearlib.friction. Bearings act on each wheel's centre.
-    eqs = (
-        sp.Eq(I_p * d(d(theta_p)), T_motor - r_bp * N - T_fp),
-        sp.Eq(I_g * d(d(theta_g)), r_bg * N - T_g + sigma * T_fg),
-        sp.Eq(m_p * d(d(y_p)), -N - c_yp * d(y_p) - k_yp * y_p),
-        sp.Eq(m_g * d(d(y_g)), N - c_yg * d(y_g) - k_yg * y_g),
-        sp.Eq(m_p * d(d(x_p)), F_f - c_xp * d(x_p) - k_xp * x_p),
-        sp.Eq(m_g * d(d(x_g)), -F_f - c_xg * d(x_g) - k_xg * x_g),
-    )
-
-    # Friction power on the nominal motion: the friction part of each right-hand side (what vanishes
-    # with mu = a_p = a_g = 0) times the nominal rate of its coordinate.
-    omega_g_nominal = omega_p * r_bp / r_bg
-    friction_free = {mu: 0, a_p: 0, a_g: 0}
-    nominal_rates = (omega_p, omega_g_nominal, 0, 0, 0, 0)
-    friction_power = sum(sp.expand(e.rhs - e.rhs.subs(friction_free)) * v for e, v in zip(eqs, nominal_rates))
-    friction_power_factor = sp.factor(sp.cancel(sp.expand(friction_power) / N))
-    if friction_power_factor.has(t):
-        raise RuntimeError("friction power is not proportional to the mesh force")
-
-    # Deviation from the nominal rotation, with the nominal speed ratio r_bp omega_p = r_bg omega_g.
-    phi_p, phi_g = sp.Function("phi_p", real=True)(t), sp.Function("phi_g", real=True)(t)
-    omega_g = omega_p * r_bp / r_bg
-    deviations = (phi_p, phi_g, y_p, y_g, x_p, x_g)
-    to_dev = {theta_p: omega_p * t + phi_p, theta_g: omega_g * t + phi_g}
-    residuals = [sp.expand((e.lhs - e.rhs).subs(to_dev).doit()) for e in eqs]
-
-    # Replace q, q', q'' by plain symbols to read off the matrices.
-    q = sp.symbols("q0:6", real=True)
-    qd = sp.symbols("qd0:6", real=True)
-    qdd = sp.symbols("qdd0:6", real=True)
-    plain: dict[Any, Any] = {}
-    for fn, s0, s1, s2 in zip(deviations, q, qd, qdd):
-        plain[d(d(fn))] = s2
-        plain[d(fn)] = s1
-        plain[fn] = s0
-    res = sp.Matrix([sp.expand(r.subs(plain)) for r in residuals])
-    if any(r.has(t) for r in res):  # the nominal-rotation terms must cancel exactly
-        raise RuntimeError("time did not cancel from the deviation equations")
-    M = res.jacobian(qdd)
-    C = res.jacobian(qd)
-    K = res.jacobian(q)
-    f = -(res - M * sp.Matrix(qdd) - C * sp.Matrix(qd) - K * sp.Matrix(q)).applyfunc(sp.expand)
-
-    # Reduced positions: s = r_bp phi_p - r_bg phi_g replaces the angles.
-    s_sym = sp.Symbol("s", real=True)
-    reduced_q = (s_sym,) + q[2:]
-    P = sp.Matrix([[r_bp, -r_bg, 0, 0, 0, 0]] + [[0] * (i + 2) + [1] + [0] * (3 - i) for i in range(4)])
-    Kq = (K * sp.Matrix(q)).subs(q[0], (s_sym + r_bg * q[1]) / r_bp).applyfunc(sp.expand)
-    if any(e.has(q[1]) for e in Kq):
-        raise RuntimeError("stiffness does not factor through s = r_bp phi_p - r_bg phi_g")
-    K_reduced = Kq.jacobian(reduced_q)
-
+    s = _symbols()
+    eqs, delta, N = _free_bodies(s)
+    second = _second_order_form(s, eqs)
+    P, K_reduced, reduced_q = _reduced_positions(s, second)
+    M, C, K, f = second.M, second.C, second.K, second.f
     Minv = sp.diag(*[1 / M[i, i] for i in range(6)])  # M is diagonal (checked in the tests)
-    zero6 = sp.zeros(6, 6)
     A_reduced = sp.Matrix(sp.BlockMatrix([[sp.zeros(5, 5), P], [-Minv * K_reduced, -Minv * C]]))
-    b_reduced = sp.Matrix.vstack(sp.zeros(5, 1), Minv * f)
-    A_full = sp.Matrix(sp.BlockMatrix([[zero6, sp.eye(6)], [-Minv * K, -Minv * C]]))
+    A_full = sp.Matrix(sp.BlockMatrix([[sp.zeros(6, 6), sp.eye(6)], [-Minv * K, -Minv * C]]))
     b_full = sp.Matrix.vstack(sp.zeros(6, 1), Minv * f)
+    b_reduced = sp.Matrix.vstack(sp.zeros(5, 1), Minv * f)
 
-    N_plain = sp.expand(N.subs(to_dev).doit().subs(plain))
-    N_reduced = sp.expand(N_plain.subs(q[0], (s_sym + r_bg * q[1]) / r_bp))
-    mesh_row = sp.Matrix([N_reduced]).jacobian(list(reduced_q) + list(qd))
-    mesh_row_full = sp.Matrix([N_plain]).jacobian(list(q) + list(qd))
+    N_plain = sp.expand(N.subs(second.to_deviation).doit().subs(second.plain))
+    N_reduced = sp.expand(N_plain.subs(second.q[0], (reduced_q[0] + s.r_bg * second.q[1]) / s.r_bp))
     # A unit mesh force does the virtual work -d(delta) on the coordinates.
-    unit_mesh_load = -sp.Matrix([sp.expand(delta.subs(to_dev).subs(plain))]).jacobian(q).T
-    excitation = sp.Matrix.vstack(sp.zeros(5, 1), Minv * unit_mesh_load)
-
-    parameters = (
-        I_p, I_g, m_p, m_g, r_bp, r_bg, k_xp, k_yp, k_xg, k_yg, c_xp, c_yp, c_xg, c_yg,
-        T_p0, T_g, k_fb, omega_p, sigma,
-    )
+    unit_mesh_load = -sp.Matrix([sp.expand(delta.subs(second.to_deviation).subs(second.plain))]).jacobian(second.q).T
     return SymbolicModel(
-        t=t,
-        coordinates=coords,
-        deviations=deviations,
-        parameters=parameters,
-        coefficients=(K_m, C_m, mu, a_p, a_g),
+        t=s.t,
+        coordinates=s.coordinates,
+        deviations=second.deviations,
+        parameters=s.parameters,
+        coefficients=s.coefficients,
         delta=delta,
         mesh_force=N,
         equations=eqs,
@@ -205,11 +132,113 @@ def derive_equations() -> SymbolicModel:
         b_reduced=b_reduced,
         A_full=A_full,
         b_full=b_full,
-        mesh_force_row_reduced=mesh_row,
-        mesh_force_row_full=mesh_row_full,
-        excitation_reduced=excitation,
-        friction_power_factor=friction_power_factor,
+        mesh_force_row_reduced=sp.Matrix([N_reduced]).jacobian(list(reduced_q) + list(second.qd)),
+        mesh_force_row_full=sp.Matrix([N_plain]).jacobian(list(second.q) + list(second.qd)),
+        excitation_reduced=sp.Matrix.vstack(sp.zeros(5, 1), Minv * unit_mesh_load),
+        friction_power_factor=_friction_power_factor(s, eqs, N),
     )
+
+
+def _symbols() -> Any:
+    """Every symbol of the derivation, by name (a namespace)."""
+    import sympy as sp
+    from types import SimpleNamespace
+
+    t = sp.Symbol("t", real=True)
+    # Constant parameters (per-wheel bearing constants, as in the paper's Fig. 4 notation).
+    I_p, I_g, m_p, m_g = sp.symbols("I_p I_g m_p m_g", positive=True)
+    r_bp, r_bg = sp.symbols("r_bp r_bg", positive=True)
+    k_xp, k_yp, k_xg, k_yg = sp.symbols("k_xp k_yp k_xg k_yg", positive=True)
+    c_xp, c_yp, c_xg, c_yg = sp.symbols("c_xp c_yp c_xg c_yg", nonnegative=True)
+    T_p0, T_g, k_fb, omega_p = sp.symbols("T_p0 T_g k_fb omega_p", real=True)
+    sigma = sp.Symbol("sigma", real=True)  # sign of the gear's friction torque
+    # Time-varying coefficients: functions of t only (nominal mesh kinematics).
+    K_m, C_m, mu, a_p, a_g = sp.symbols("K_m C_m mu a_p a_g", real=True)
+    names = dict(locals())
+    ns = SimpleNamespace(**{k: v for k, v in names.items() if k != "sp" and k != "SimpleNamespace"})
+    ns.coordinates = tuple(sp.Function(n, real=True)(t) for n in DOF_NAMES)
+    ns.parameters = (I_p, I_g, m_p, m_g, r_bp, r_bg, k_xp, k_yp, k_xg, k_yg, c_xp, c_yp, c_xg, c_yg,
+                     T_p0, T_g, k_fb, omega_p, sigma)
+    ns.coefficients = (K_m, C_m, mu, a_p, a_g)
+    return ns
+
+
+def _free_bodies(s: Any) -> tuple[tuple[Any, ...], Any, Any]:
+    """The six equations m * acceleration = forces, the mesh deflection and the mesh force."""
+    import sympy as sp
+
+    theta_p, theta_g, y_p, y_g, x_p, x_g = s.coordinates
+    d = lambda e: sp.diff(e, s.t)  # noqa: E731
+    delta = s.r_bp * theta_p - s.r_bg * theta_g + y_p - y_g
+    N = s.K_m * delta + s.C_m * d(delta)
+    F_f, T_fp, T_fg = s.mu * N, s.a_p * N, s.a_g * N
+    T_motor = s.T_p0 + s.k_fb * (s.omega_p - d(theta_p))
+    # The mesh force pushes the pinion towards -y and the gear towards +y and resists the pinion's
+    # rotation; friction acts along x (+ on the pinion) and its torque is derived in gearlib.friction.
+    # Bearings act on each wheel's centre.
+    eqs = (
+        sp.Eq(s.I_p * d(d(theta_p)), T_motor - s.r_bp * N - T_fp),
+        sp.Eq(s.I_g * d(d(theta_g)), s.r_bg * N - s.T_g + s.sigma * T_fg),
+        sp.Eq(s.m_p * d(d(y_p)), -N - s.c_yp * d(y_p) - s.k_yp * y_p),
+        sp.Eq(s.m_g * d(d(y_g)), N - s.c_yg * d(y_g) - s.k_yg * y_g),
+        sp.Eq(s.m_p * d(d(x_p)), F_f - s.c_xp * d(x_p) - s.k_xp * x_p),
+        sp.Eq(s.m_g * d(d(x_g)), -F_f - s.c_xg * d(x_g) - s.k_xg * x_g),
+    )
+    return eqs, delta, N
+
+
+def _friction_power_factor(s: Any, eqs: tuple[Any, ...], N: Any) -> Any:
+    """Power of the friction loads on the nominal motion per unit mesh force: the friction part of each
+    right-hand side (what vanishes with mu = a_p = a_g = 0) times the nominal rate of its coordinate."""
+    import sympy as sp
+
+    friction_free = {s.mu: 0, s.a_p: 0, s.a_g: 0}
+    nominal_rates = (s.omega_p, s.omega_p * s.r_bp / s.r_bg, 0, 0, 0, 0)
+    power = sum(sp.expand(e.rhs - e.rhs.subs(friction_free)) * v for e, v in zip(eqs, nominal_rates))
+    factor = sp.factor(sp.cancel(sp.expand(power) / N))
+    if factor.has(s.t):
+        raise RuntimeError("friction power is not proportional to the mesh force")
+    return factor
+
+
+def _second_order_form(s: Any, eqs: tuple[Any, ...]) -> Any:
+    """M q'' + C q' + K q = f in the deviations q from the nominal rotation (theta = omega t + phi)."""
+    import sympy as sp
+    from types import SimpleNamespace
+
+    theta_p, theta_g = s.coordinates[:2]
+    phi_p, phi_g = sp.Function("phi_p", real=True)(s.t), sp.Function("phi_g", real=True)(s.t)
+    # The nominal speed ratio r_bp omega_p = r_bg omega_g.
+    to_dev = {theta_p: s.omega_p * s.t + phi_p, theta_g: s.omega_p * s.r_bp / s.r_bg * s.t + phi_g}
+    deviations = (phi_p, phi_g) + s.coordinates[2:]
+    residuals = [sp.expand((e.lhs - e.rhs).subs(to_dev).doit()) for e in eqs]
+    # Replace q, q', q'' by plain symbols to read off the matrices.
+    q, qd, qdd = sp.symbols("q0:6", real=True), sp.symbols("qd0:6", real=True), sp.symbols("qdd0:6", real=True)
+    plain: dict[Any, Any] = {}
+    for fn, s0, s1, s2 in zip(deviations, q, qd, qdd):
+        plain[sp.diff(fn, s.t, 2)] = s2
+        plain[sp.diff(fn, s.t)] = s1
+        plain[fn] = s0
+    res = sp.Matrix([sp.expand(r.subs(plain)) for r in residuals])
+    if any(r.has(s.t) for r in res):  # the nominal-rotation terms must cancel exactly
+        raise RuntimeError("time did not cancel from the deviation equations")
+    M, C, K = res.jacobian(qdd), res.jacobian(qd), res.jacobian(q)
+    f = -(res - M * sp.Matrix(qdd) - C * sp.Matrix(qd) - K * sp.Matrix(q)).applyfunc(sp.expand)
+    return SimpleNamespace(M=M, C=C, K=K, f=f, q=q, qd=qd, plain=plain, to_deviation=to_dev, deviations=deviations)
+
+
+def _reduced_positions(s: Any, second: Any) -> tuple[Any, Any, tuple[Any, ...]]:
+    """P with (s, y_p, y_g, x_p, x_g) = P q, K_reduced with K q = K_reduced P q, and the reduced positions."""
+    import sympy as sp
+
+    q = second.q
+    s_sym = sp.Symbol(REDUCED_POSITION_NAMES[0], real=True)
+    reduced_q = (s_sym,) + tuple(q[2:])
+    P = sp.Matrix([[s.r_bp, -s.r_bg, 0, 0, 0, 0]] + [[0] * (i + 2) + [1] + [0] * (3 - i) for i in range(4)])
+    Kq = (second.K * sp.Matrix(q)).subs(q[0], (s_sym + s.r_bg * q[1]) / s.r_bp).applyfunc(sp.expand)
+    if any(e.has(q[1]) for e in Kq):
+        raise RuntimeError("stiffness does not factor through s = r_bp phi_p - r_bg phi_g")
+    return P, Kq.jacobian(reduced_q), reduced_q
 
 
 def printed_equations() -> tuple[Any, ...]:

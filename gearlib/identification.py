@@ -114,8 +114,6 @@ def fit_bearing_stiffness(
     then says so (``unique``) and gives the valley of stiffnesses within :data:`VALLEY_TOLERANCE` of
     the least error.
     """
-    from scipy.optimize import least_squares
-
     if len(mode_numbers) != 2 or not all(isinstance(m, int) and 1 <= m <= 5 for m in mode_numbers):
         raise ValueError(f"mode_numbers={mode_numbers!r} is invalid: two integers in 1..5")
     if not all(math.isfinite(t) and t > 0 for t in targets_hz):
@@ -136,17 +134,7 @@ def fit_bearing_stiffness(
     def residual(x: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.log(freqs(x) / target)
 
-    grid = np.linspace(lo + 0.5, hi - 0.5, 4)
-    starts = [[a] for a in grid] if equal else [[a, b] for a in grid for b in grid]
-    best = None
-    for x0 in starts:
-        # Tight tolerances: an exact fit then converges to round-off, so its digits do not depend on
-        # the path the solver took.
-        r = least_squares(residual, x0, bounds=([lo] * len(x0), [hi] * len(x0)), xtol=1e-12, ftol=1e-12, gtol=1e-12)
-        if best is None or r.cost < best.cost:
-            best = r
-    assert best is not None
-    x = best.x
+    x = _least_squares_from_a_grid(residual, 1 if equal else 2, lo, hi)
     kx, ky = stiffness(x)
     achieved = freqs(x)
     norm = float(np.linalg.norm(residual(x)))
@@ -154,15 +142,7 @@ def fit_bearing_stiffness(
         unique, kx_range, ky_range = True, (kx, kx), (ky, ky)
     else:
         unique = _full_rank(residual, x, lo, hi)
-        cost = lambda z: float(np.sum(residual(z) ** 2))  # noqa: E731
-        level = norm**2 * (1.0 + VALLEY_TOLERANCE)
-        if equal:
-            r = _valley_1d(lambda a: cost(np.array([a])), x[0], lo, hi, level)
-            kx_range = ky_range = (10 ** r[0], 10 ** r[1])
-        else:
-            rx = _valley_1d(lambda a: _profile(cost, a, 0, lo, hi), x[0], lo, hi, level)
-            ry = _valley_1d(lambda b: _profile(cost, b, 1, lo, hi), x[1], lo, hi, level)
-            kx_range, ky_range = (10 ** rx[0], 10 ** rx[1]), (10 ** ry[0], 10 ** ry[1])
+        kx_range, ky_range = _valley_ranges(residual, x, lo, hi, norm**2 * (1.0 + VALLEY_TOLERANCE), equal)
     return BearingFit(
         k_bx=kx,
         k_by=ky,
@@ -177,8 +157,39 @@ def fit_bearing_stiffness(
     )
 
 
-def _full_rank(residual: Callable[[NDArray[np.float64]], NDArray[np.float64]], x: NDArray[np.float64],
-               lo: float, hi: float, step: float = 1e-3) -> bool:
+Residual = Callable[[NDArray[np.float64]], NDArray[np.float64]]
+
+
+def _least_squares_from_a_grid(residual: Residual, n: int, lo: float, hi: float) -> NDArray[np.float64]:
+    """The best of bounded least-squares runs started on a 4-point grid per unknown (log10 k)."""
+    from scipy.optimize import least_squares
+
+    grid = np.linspace(lo + 0.5, hi - 0.5, 4)
+    starts = [[a] for a in grid] if n == 1 else [[a, b] for a in grid for b in grid]
+    best = None
+    for x0 in starts:
+        # Tight tolerances: an exact fit then converges to round-off, so its digits do not depend on
+        # the path the solver took.
+        r = least_squares(residual, x0, bounds=([lo] * n, [hi] * n), xtol=1e-12, ftol=1e-12, gtol=1e-12)
+        if best is None or r.cost < best.cost:
+            best = r
+    assert best is not None
+    return np.asarray(best.x)
+
+
+def _valley_ranges(residual: Residual, x: NDArray[np.float64], lo: float, hi: float, level: float,
+                   equal: bool) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(k_bx, k_by) ranges, N/m, over which the objective can stay at or below ``level``."""
+    cost = lambda z: float(np.sum(residual(z) ** 2))  # noqa: E731
+    if equal:
+        r = _valley_1d(lambda a: cost(np.array([a])), x[0], lo, hi, level)
+        return (10 ** r[0], 10 ** r[1]), (10 ** r[0], 10 ** r[1])
+    rx = _valley_1d(lambda a: _profile(cost, a, 0, lo, hi), x[0], lo, hi, level)
+    ry = _valley_1d(lambda b: _profile(cost, b, 1, lo, hi), x[1], lo, hi, level)
+    return (10 ** rx[0], 10 ** rx[1]), (10 ** ry[0], 10 ** ry[1])
+
+
+def _full_rank(residual: Residual, x: NDArray[np.float64], lo: float, hi: float, step: float = 1e-3) -> bool:
     # Central differences in log10 k (one-sided at a bound); a stiffness the matched modes do not
     # depend on gives a zero column, exactly, since those modes are then the same numbers.
     cols = []

@@ -31,9 +31,6 @@ from .system import GearSystem, gear_system
 
 __all__ = ["SteadyState", "ParametricInstabilityError", "periodic_steady_state", "floquet_multipliers", "is_stable"]
 
-N_REDUCED = 11
-
-
 #: A multiplier this close to the unit circle counts as neutral, i.e. not asymptotically stable.
 NEUTRAL_TOLERANCE = 1e-9
 
@@ -175,10 +172,11 @@ def _monodromy(
     props: list[NDArray[np.float64]],
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.complex128]]:
     """Monodromy matrix Phi, forced part c and Floquet multipliers (by decreasing modulus)."""
-    monodromy = np.eye(N_REDUCED + 1)
+    n = props[0].shape[-1] - 1  # augmented propagators [[Phi, c], [0, 1]]
+    monodromy = np.eye(n + 1)
     for P in np.concatenate(props):
         monodromy = P @ monodromy
-    Phi, c = monodromy[:N_REDUCED, :N_REDUCED], monodromy[:N_REDUCED, N_REDUCED]
+    Phi, c = monodromy[:n, :n], monodromy[:n, n]
     multipliers = np.linalg.eigvals(Phi)
     return Phi, c, multipliers[np.argsort(-np.abs(multipliers))]
 
@@ -242,7 +240,28 @@ def periodic_steady_state(
         ``k_fb = 0`` (free rigid-body rotation: no steady state) or a bad numerical setting.
     ParametricInstabilityError
         The periodic solution is unstable (parametric resonance).
+
+    The steps: march points of every segment (:func:`_march_points`), hop propagators and the
+    monodromy matrix, the fixed point z* = (I - Phi)^-1 c, the orbit carried across the period from
+    z* (:func:`_orbit_states`), then accelerations, harmonics and peak (:func:`_steady_state_of`).
     """
+    _check_settings(p, samples_per_period, n_harmonics, gauss_points, max_hop_fraction)
+    sys_ = gear_system(p)
+    march = _march_points(sys_, samples_per_period, gauss_points, max_hop_fraction)
+    scale, props = _propagators(sys_, march.points)
+    Phi, c, multipliers = _monodromy(props)
+    if check_stability and not is_stable(np.abs(multipliers[0])):
+        raise ParametricInstabilityError(
+            f"parametric instability: largest Floquet multiplier |lambda| = {abs(multipliers[0]):.6f} >= 1; "
+            "no stable periodic response for these parameters"
+        )
+    z = np.linalg.solve(np.eye(Phi.shape[0]) - Phi, c)
+    Z = _orbit_states(z, props) * scale  # back to SI
+    return _steady_state_of(sys_, march, Z, n_harmonics, multipliers)
+
+
+def _check_settings(p: GearParameters, samples_per_period: int, n_harmonics: int, gauss_points: int,
+                    max_hop_fraction: float) -> None:
     if p.k_fb <= 0.0:
         raise ValueError("k_fb=0: without the motor's speed feedback the rotation is free and no "
                          "periodic steady state exists; valid range for steady states is (0, inf)")
@@ -254,13 +273,27 @@ def periodic_steady_state(
     if not 0.0 < max_hop_fraction <= 0.5:
         raise ValueError(f"max_hop_fraction={max_hop_fraction!r} is out of range: valid range is (0, 0.5]")
 
-    sys_ = gear_system(p)
+
+# What a march point is for: a segment's start, a Gauss node, a uniform sample, a panel edge.
+_START, _GAUSS, _UNIFORM, _PANEL_EDGE = 0, 1, 2, 3
+
+
+@dataclass(frozen=True)
+class _MarchPoints:
+    """Per mesh segment: the sorted times the orbit is carried to, their quadrature weights and kinds."""
+
+    points: list[NDArray[np.float64]]
+    weights: list[NDArray[np.float64]]
+    kinds: list[NDArray[np.int_]]
+
+
+def _march_points(sys_: GearSystem, samples_per_period: int, gauss_points: int,
+                  max_hop_fraction: float) -> _MarchPoints:
+    """Each segment's start, the Gauss nodes of its panels, the uniform samples in it and its end."""
     T = sys_.mesh_period
     gl_x, gl_w = np.polynomial.legendre.leggauss(gauss_points)
     t_uniform = np.arange(samples_per_period) * (T / samples_per_period)
-
-    # March points of every segment: its start, Gauss nodes of each panel, uniform samples, its end.
-    seg_points, seg_weights, seg_kind = [], [], []
+    out = _MarchPoints([], [], [])
     for sm in sys_.segments_reduced:
         a, bnd = sm.segment.t_start, sm.segment.t_end
         n_panels = max(1, math.ceil((bnd - a) / (max_hop_fraction * T) - 1e-9))
@@ -271,24 +304,23 @@ def periodic_steady_state(
         uni = t_uniform[(t_uniform >= a) & (t_uniform < bnd)]
         pts = np.concatenate(([a], nodes.ravel(), uni, edges[1:-1], [bnd]))
         w = np.concatenate(([0.0], weights.ravel(), np.zeros(uni.size + n_panels)))
-        kind = np.concatenate(([0], np.ones(nodes.size), 2 * np.ones(uni.size), 3 * np.ones(n_panels)))
+        kind = np.concatenate(([_START], np.full(nodes.size, _GAUSS), np.full(uni.size, _UNIFORM),
+                               np.full(n_panels, _PANEL_EDGE)))
         order = np.argsort(pts, kind="stable")
-        seg_points.append(pts[order])
-        seg_weights.append(w[order])
-        seg_kind.append(kind[order].astype(int))
+        out.points.append(pts[order])
+        out.weights.append(w[order])
+        out.kinds.append(kind[order].astype(int))
+    return out
 
-    scale, props = _propagators(sys_, seg_points)
-    Phi, c, multipliers = _monodromy(props)
-    if check_stability and not is_stable(np.abs(multipliers[0])):
-        raise ParametricInstabilityError(
-            f"parametric instability: largest Floquet multiplier |lambda| = {abs(multipliers[0]):.6f} >= 1; "
-            "no stable periodic response for these parameters"
-        )
-    z = np.linalg.solve(np.eye(N_REDUCED) - Phi, c)
 
-    # States at every march point. A segment's first point repeats the previous segment's last one
-    # (same state, other side of the jump), so each segment contributes len(pts) states from len(pts)-1 hops.
-    states = np.empty((sum(len(P_seg) for P_seg in props) + len(props), N_REDUCED + 1))
+def _orbit_states(z: NDArray[np.float64], props: list[NDArray[np.float64]]) -> NDArray[np.float64]:
+    """The (scaled) state at every march point, carried from the fixed point ``z`` by the hops.
+
+    A segment's first point repeats the previous segment's last one (same state, other side of the
+    jump), so each segment contributes len(pts) states from len(pts) - 1 hops.
+    """
+    n = z.size
+    states = np.empty((sum(len(P_seg) for P_seg in props) + len(props), n + 1))
     zt, row = np.append(z, 1.0), 0
     for P_seg in props:
         states[row] = zt
@@ -299,34 +331,35 @@ def periodic_steady_state(
             row += 1
     if not np.all(np.isfinite(states)):
         raise RuntimeError("periodic solver produced non-finite states; check the parameters")
-    Z = states[:, :N_REDUCED] * scale  # back to SI
-    pts = np.concatenate(seg_points)
-    wts = np.concatenate(seg_weights)
-    kind = np.concatenate(seg_kind)
+    return states[:, :n]
+
+
+def _steady_state_of(sys_: GearSystem, march: _MarchPoints, Z: NDArray[np.float64], n_harmonics: int,
+                     multipliers: NDArray[np.complex128]) -> SteadyState:
+    """Accelerations, mesh force, harmonics (Gauss quadrature) and peak of the orbit Z at the march points."""
+    T = sys_.mesh_period
+    pts, wts, kind = (np.concatenate(x) for x in (march.points, march.weights, march.kinds))
     last = np.zeros(pts.size, dtype=bool)
-    last[np.cumsum([q.size for q in seg_points]) - 1] = True
+    last[np.cumsum([q.size for q in march.points]) - 1] = True
     segs = sys_.segments_reduced
-    seg_of = np.repeat(np.arange(len(segs)), [q.size for q in seg_points])
-    A_start = np.stack([sm.A_start for sm in segs])[seg_of]
-    A_rate = np.stack([sm.A_rate for sm in segs])[seg_of]
+    seg_of = np.repeat(np.arange(len(segs)), [q.size for q in march.points])
     t_local = pts - np.array([sm.segment.t_start for sm in segs])[seg_of]
-    A_pts = A_start + t_local[:, None, None] * A_rate
+    A_pts = np.stack([sm.A_start for sm in segs])[seg_of] + t_local[:, None, None] * np.stack([sm.A_rate for sm in segs])[seg_of]
     n_pos = sys_.n_positions(reduced=True)
     acc = np.einsum("nij,nj->ni", A_pts[:, n_pos:, :], Z) + np.stack([sm.b[n_pos:] for sm in segs])[seg_of]
     force = np.einsum("nj,nj->n", np.stack([sm.mesh_row for sm in segs])[seg_of], Z)
     mu = np.array([sm.mu for sm in segs])[seg_of]
 
-    quad = kind == 1
+    quad = kind == _GAUSS
     k = np.arange(1, n_harmonics + 1)
     phase = np.exp(-2j * math.pi * np.outer(k, pts[quad]) / T)
     harmonics = (phase * wts[quad][None, :]) @ acc[quad] / T  # (n_harmonics, 6)
-    force_integral = float(np.sum(wts[quad] * force[quad]))
     # One-sided limits at the segments' ends and panel edges belong to the peak.
-    edges = (kind == 0) | (kind == 3) | last
-    uni = np.flatnonzero(kind == 2)
+    edges = (kind == _START) | (kind == _PANEL_EDGE) | last
+    uni = np.flatnonzero(kind == _UNIFORM)
     acc_uniform = acc[uni].T
     return SteadyState(
-        params=p,
+        params=sys_.params,
         t=pts[uni],
         state=Z[uni],
         acceleration=acc_uniform,
@@ -334,6 +367,6 @@ def periodic_steady_state(
         friction_force=mu[uni] * force[uni],
         harmonics=harmonics.T,
         peak=np.maximum(np.abs(acc[edges]).max(axis=0), np.abs(acc_uniform).max(axis=1)),
-        mean_mesh_force=force_integral / T,
+        mean_mesh_force=float(np.sum(wts[quad] * force[quad])) / T,
         floquet_multipliers=multipliers,
     )

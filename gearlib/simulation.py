@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .equations import DOF_NAMES
+from .mesh import switching_times
 from .parameters import GearParameters
 from .system import GearSystem, gear_system
 
@@ -191,9 +192,31 @@ def simulate(
     ValueError
         Bad settings. :class:`SimulationError`: failed step or unbounded growth.
     """
-    from scipy.integrate import solve_ivp
-
     sys_ = gear_system(p)
+    _check_settings(sys_, t_end, method, rtol, samples_per_period)
+    z0 = static_equilibrium(p) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
+    n_states = 2 * sys_.n_positions(reduced=False)
+    if z0.shape != (n_states,) or not np.all(np.isfinite(z0)):
+        raise ValueError("initial_state must be 12 finite numbers (phi_p, phi_g, y_p, y_g, x_p, x_g, rates)")
+    dt = sys_.mesh_period / samples_per_period
+    t_samples = np.arange(int(math.floor(t_end / dt + 1e-9)) + 1) * dt
+    record = _Record.empty(t_samples.size, n_states)
+    z, n_rhs, k = z0, 0, 0  # state, cost, next sample to fill
+    edges = switching_times(p, t_samples[-1])
+    for t0, t1 in zip(edges[:-1], edges[1:]):
+        if t1 - t0 <= 1e-12 * sys_.mesh_period:
+            continue
+        last = t1 == edges[-1]
+        t_eval = t_samples[(t_samples >= t0) & ((t_samples <= t1) if last else (t_samples < t1))]
+        z, nfev, k = _integrate_interval(sys_, (t0, t1), z, t_eval, record, k, method=method, rtol=rtol,
+                                         growth_limit=growth_limit)
+        n_rhs += nfev
+    if k != t_samples.size:  # pragma: no cover - guards the sampling bookkeeping
+        raise SimulationError(f"internal error: {k} of {t_samples.size} samples filled")
+    return _time_response(sys_, t_samples, record, method, rtol, n_rhs)
+
+
+def _check_settings(sys_: GearSystem, t_end: float, method: str, rtol: float, samples_per_period: int) -> None:
     T = sys_.mesh_period
     if method not in _METHODS:
         raise ValueError(f"method={method!r} is invalid: valid values are {', '.join(_METHODS)}")
@@ -204,71 +227,69 @@ def simulate(
     if not isinstance(samples_per_period, int) or samples_per_period < 4:
         raise ValueError(f"samples_per_period={samples_per_period!r} is invalid: must be an integer >= 4")
 
-    from .mesh import switching_times
 
-    z = static_equilibrium(p) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
-    if z.shape != (12,) or not np.all(np.isfinite(z)):
-        raise ValueError("initial_state must be 12 finite numbers (phi_p, phi_g, y_p, y_g, x_p, x_g, rates)")
-    scale = sys_.state_scale(reduced=False)
-    atol = rtol * scale
-    dt = T / samples_per_period
-    n_samples = int(math.floor(t_end / dt + 1e-9)) + 1
-    t_samples = np.arange(n_samples) * dt
-    states = np.empty((n_samples, 12))
-    rows = np.empty((n_samples, 12))
-    mus = np.empty(n_samples)
-    A_at = np.empty((n_samples, 12, 12))
+@dataclass(frozen=True)
+class _Record:
+    """What is kept at every output sample: the state, the state matrix, the mesh-force row and mu."""
+
+    states: NDArray[np.float64]
+    matrices: NDArray[np.float64]
+    mesh_rows: NDArray[np.float64]
+    mus: NDArray[np.float64]
+
+    @classmethod
+    def empty(cls, n_samples: int, n_states: int) -> _Record:
+        return cls(np.empty((n_samples, n_states)), np.empty((n_samples, n_states, n_states)),
+                   np.empty((n_samples, n_states)), np.empty(n_samples))
+
+
+def _integrate_interval(
+    sys_: GearSystem, span: tuple[float, float], z: NDArray[np.float64], t_eval: NDArray[np.float64],
+    record: _Record, k: int, *, method: str, rtol: float, growth_limit: float,
+) -> tuple[NDArray[np.float64], int, int]:
+    """solve_ivp over one smooth interval between switching instants; fills ``record`` from sample ``k``.
+
+    Returns the state at the interval's end, the number of right-hand-side calls and the next sample.
+    """
+    from scipy.integrate import solve_ivp
+
+    t0, t1 = span
+    matrix, mesh_row = _interval_model(sys_, 0.5 * (t0 + t1))
     b_full = sys_.forcing(reduced=False)
-    edges = switching_times(p, t_samples[-1])
-    n_rhs = 0
-    k = 0  # next sample to fill
-    for t0, t1 in zip(edges[:-1], edges[1:]):
-        if t1 - t0 <= 1e-12 * T:
-            continue
-        matrix, mesh_row = _interval_model(sys_, 0.5 * (t0 + t1))
+    scale = sys_.state_scale(reduced=False)
+    m = t_eval.size
+    t_out = t_eval if (m and t_eval[-1] == t1) else np.append(t_eval, t1)
+    kwargs = {"jac": lambda t, y: matrix(t, y)[0]} if method in ("Radau", "BDF", "LSODA") else {}
+    sol = solve_ivp(lambda t, y: matrix(t, y)[0] @ y + b_full, span, z, method=method, rtol=rtol,
+                    atol=rtol * scale, t_eval=t_out, **kwargs)
+    if not sol.success:
+        raise SimulationError(f"{method} failed on [{t0:.6g}, {t1:.6g}] s: {sol.message}")
+    z = sol.y[:, -1]
+    if not np.all(np.isfinite(z)) or np.any(np.abs(z) > growth_limit * scale):
+        raise SimulationError(
+            f"response grew beyond {growth_limit:g} times its static size by t = {t1:.6g} s "
+            "(unstable parameters?)"
+        )
+    for i in range(m):
+        record.matrices[k + i], record.mus[k + i] = matrix(t_eval[i], sol.y[:, i])
+    record.states[k:k + m] = sol.y[:, :m].T
+    record.mesh_rows[k:k + m] = mesh_row
+    return z, sol.nfev, k + m
 
-        def rhs(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return matrix(t, y)[0] @ y + b_full
 
-        def jac(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
-            return matrix(t, y)[0]
-
-        last = t1 == edges[-1]
-        sel = (t_samples >= t0) & ((t_samples <= t1) if last else (t_samples < t1))
-        t_eval = t_samples[sel]
-        m = t_eval.size
-        t_out = t_eval if (m and t_eval[-1] == t1) else np.append(t_eval, t1)
-        kwargs = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
-        sol = solve_ivp(rhs, (t0, t1), z, method=method, rtol=rtol, atol=atol, t_eval=t_out, **kwargs)
-        if not sol.success:
-            raise SimulationError(f"{method} failed on [{t0:.6g}, {t1:.6g}] s: {sol.message}")
-        n_rhs += sol.nfev
-        z = sol.y[:, -1]
-        if not np.all(np.isfinite(z)) or np.any(np.abs(z) > growth_limit * scale):
-            raise SimulationError(
-                f"response grew beyond {growth_limit:g} times its static size by t = {t1:.6g} s "
-                "(unstable parameters?)"
-            )
-        for i in range(m):
-            A_at[k + i], mus[k + i] = matrix(t_eval[i], sol.y[:, i])
-        if m:
-            states[k:k + m] = sol.y[:, :m].T
-            rows[k:k + m] = mesh_row
-            k += m
-    if k != n_samples:  # pragma: no cover - guards the sampling bookkeeping
-        raise SimulationError(f"internal error: {k} of {n_samples} samples filled")
-
-    rates = np.einsum("nij,nj->ni", A_at, states) + b_full
-    force = np.einsum("nj,nj->n", rows, states)
+def _time_response(sys_: GearSystem, t: NDArray[np.float64], record: _Record, method: str, rtol: float,
+                   n_rhs: int) -> TimeResponse:
+    rates = np.einsum("nij,nj->ni", record.matrices, record.states) + sys_.forcing(reduced=False)
+    force = np.einsum("nj,nj->n", record.mesh_rows, record.states)
     n = sys_.n_positions(reduced=False)
     return TimeResponse(
-        params=p,
-        t=t_samples,
-        displacement=states[:, :n].T,
-        velocity=states[:, n:].T,
+        params=sys_.params,
+        t=t,
+        displacement=record.states[:, :n].T,
+        velocity=record.states[:, n:].T,
         acceleration=rates[:, n:].T,
         mesh_force=force,
-        friction_force=mus * force,
+        friction_force=record.mus * force,
         method=method,
         rtol=rtol,
         n_rhs=n_rhs,

@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
 
 from .paper import FRICTION_PEAK_FACTOR, PAPER
 from .parameters import GearParameters

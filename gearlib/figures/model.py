@@ -11,11 +11,12 @@ The wheels are drawn to scale from the default geometry; springs and dampers are
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon, Rectangle
+from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 from numpy.typing import ArrayLike
 
 from ..geometry import gear_geometry
@@ -107,24 +108,34 @@ def _rotation_arrow(ax: Axes, centre: np.ndarray, radius: float, start_deg: floa
             fontsize=12, ha="center", va="center", zorder=8)
 
 
-def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -> Figure:
-    """Draw the 6-DOF spur-gear model (the paper's Fig. 4) with the book's sign conventions.
+#: Drawn length of a bearing's spring-damper.
+_REACH = 0.85
 
-    Two wheels (pinion left, driving; gear right, driven) on spring-damper bearings in x and y, the
-    mesh spring K_m(t) and damper C_m(t) along the line of action N1N2, the friction force F_f on the
-    pinion along x at the contact point, the mesh force N, the torques and the six coordinates
-    theta_p, theta_g, x_p, y_p, x_g, y_g. A schematic: the base circles keep the ratio r_bg / r_bp of
-    ``p`` (default parameters if None) but the line of action is drawn longer than it is.
-    """
-    p = GearParameters() if p is None else p
-    g = gear_geometry(p)
-    fig, ax = new_axes(ax, figsize=(7.4, 6.6))
-    rp, rg = 1.0, g.r_bg / g.r_bp  # base radii, drawing units
-    L = 1.9  # drawn length of N1N2
-    n1, n2 = np.array([0.0, -0.5 * L]), np.array([0.0, 0.5 * L])
-    O_p, O_g = n1 + np.array([-rp, 0.0]), n2 + np.array([rg, 0.0])
-    contact = n1 + np.array([0.0, L * g.r_bp / (g.r_bp + g.r_bg)])  # the pitch point P
 
+@dataclass(frozen=True)
+class _Drawing:
+    """Points of the schematic, in drawing units (the pinion's base radius is 1)."""
+
+    O_p: np.ndarray
+    O_g: np.ndarray
+    rp: float
+    rg: float
+    n1: np.ndarray
+    n2: np.ndarray
+    contact: np.ndarray
+
+    @classmethod
+    def of(cls, radius_ratio: float, pitch_fraction: float, length: float = 1.9) -> _Drawing:
+        """Base radii 1 and ``radius_ratio``; N1N2 drawn ``length`` long (longer than it is), with the
+        pitch point P at ``pitch_fraction`` of it from N1."""
+        n1, n2 = np.array([0.0, -0.5 * length]), np.array([0.0, 0.5 * length])
+        return cls(O_p=n1 + np.array([-1.0, 0.0]), O_g=n2 + np.array([radius_ratio, 0.0]), rp=1.0, rg=radius_ratio,
+                   n1=n1, n2=n2, contact=n1 + np.array([0.0, length * pitch_fraction]))
+
+
+def _draw_wheels(ax: Axes, d: _Drawing) -> None:
+    """The two wheels, their centres and names."""
+    O_p, O_g, rp, rg = d.O_p, d.O_g, d.rp, d.rg
     for O, r, col in ((O_p, rp, COLORS["pinion"]), (O_g, rg, COLORS["gear"])):
         ax.add_patch(Circle(tuple(O), r, facecolor=col, alpha=0.15, edgecolor=col, lw=1.5, zorder=1))
         ax.add_patch(Circle(tuple(O), 0.05, color=_INK, zorder=8))
@@ -133,6 +144,9 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
     ax.text(*(O_g + np.array([0.38, -0.42])), "gear\n$m_g,\\ I_g$", ha="center", va="center",
             fontsize=10, color=COLORS["gear"], zorder=8)
 
+def _draw_line_of_action(ax: Axes, d: _Drawing) -> None:
+    """The line of action N1N2, tangent to both base circles, and the base radii."""
+    O_p, O_g, n1, n2 = d.O_p, d.O_g, d.n1, d.n2
     # Line of action N1N2 (tangent to both base circles) and the base radii.
     ax.plot([0, 0], [n1[1] - 0.35, n2[1] + 0.35], color=COLORS["paper"], lw=0.9, ls="-.", zorder=2)
     ax.text(0.04, n1[1] - 0.3, "line of action", fontsize=8, color=COLORS["paper"], ha="left", va="bottom")
@@ -144,6 +158,9 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
         ax.plot(*pt, "o", color=_INK, ms=3.5, zorder=8)
         ax.text(pt[0] + dx, pt[1], lab, ha="left" if dx > 0 else "right", va="center", fontsize=10, zorder=8)
 
+def _draw_mesh_and_friction(ax: Axes, d: _Drawing) -> None:
+    """The mesh spring and damper, the mesh force on each wheel and the friction force on the pinion."""
+    n1, n2, contact = d.n1, d.n2, d.contact
     # Mesh spring and damper along the line of action.
     _spring_damper(ax, n1, n2, gap=0.13, width=0.12, k_label="$K_m(t)$", c_label="$C_m(t)$", fontsize=10,
                    label_at=0.3)
@@ -159,8 +176,11 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
             fontsize=9, ha="left", va="top", zorder=9)
     ax.text(contact[0] - 0.24, contact[1], "P", fontsize=9, ha="right", va="center", zorder=9)
 
+def _draw_bearings(ax: Axes, d: _Drawing) -> None:
+    """Bearings: x to the side walls, y to the floor (pinion) and the ceiling (gear)."""
+    O_p, O_g, rp, rg = d.O_p, d.O_g, d.rp, d.rg
     # Bearings: x to the side walls, y to the floor (pinion) and the ceiling (gear).
-    reach = 0.85
+    reach = _REACH
     for O, r, side, name in ((O_p, rp, -1.0, "p"), (O_g, rg, +1.0, "g")):
         wall_x = O + np.array([side * (r + reach), 0.0])
         edge_x = O + np.array([side * r, 0.0])
@@ -173,6 +193,9 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
                        c_label=f"$c_{{y{name}}}$")
         _ground(ax, wall_y, (0.0, -side), size=0.6)
 
+def _draw_coordinates(ax: Axes, d: _Drawing) -> None:
+    """Coordinates: translations of the centres, rotations about them."""
+    O_p, O_g = d.O_p, d.O_g
     # Coordinates: translations of the centres, rotations about them.
     arm = 0.42
     for O, name, col, dy in ((O_p, "p", COLORS["pinion"], 1.0), (O_g, "g", COLORS["gear"], 1.0)):
@@ -183,6 +206,23 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
                 va="bottom" if dy > 0 else "top")
     _rotation_arrow(ax, O_p, 0.62, 200.0, 60.0, "$\\theta_p,\\ T_p$", color=COLORS["pinion"], label_radius=0.38)
     _rotation_arrow(ax, O_g, 0.55, 260.0, -60.0, "$\\theta_g,\\ T_g$", color=COLORS["gear"], label_radius=0.3)
+
+def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -> Figure:
+    """Draw the 6-DOF spur-gear model (the paper's Fig. 4) with the book's sign conventions.
+
+    Two wheels (pinion left, driving; gear right, driven) on spring-damper bearings in x and y, the
+    mesh spring K_m(t) and damper C_m(t) along the line of action N1N2, the friction force F_f on the
+    pinion along x at the contact point, the mesh force N, the torques and the six coordinates
+    theta_p, theta_g, x_p, y_p, x_g, y_g. A schematic: the base circles keep the ratio r_bg / r_bp of
+    ``p`` (default parameters if None) but the line of action is drawn longer than it is.
+    """
+    p = GearParameters() if p is None else p
+    g = gear_geometry(p)
+    fig, ax = new_axes(ax, figsize=(7.4, 6.6))
+    d = _Drawing.of(g.r_bg / g.r_bp, g.r_bp / (g.r_bp + g.r_bg))
+    for draw in (_draw_wheels, _draw_line_of_action, _draw_mesh_and_friction, _draw_bearings, _draw_coordinates):
+        draw(ax, d)
+    O_p, O_g, rp, rg, reach = d.O_p, d.O_g, d.rp, d.rg, _REACH
 
     ax.text(0.0, 1.0, "$x$: off the line of action (pinion centre towards $N_1$)\n"
             "$y$: along the line of action, from $N_1$ to $N_2$\n"

@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import LogFormatter, LogLocator, MaxNLocator, NullLocator
 from matplotlib.transforms import blended_transform_factory
+from numpy.typing import NDArray
 
 from ..equations import DOF_NAMES
 from ..geometry import gear_geometry
@@ -118,15 +119,39 @@ def frequency_response_figure(
         raise ValueError(f"quantity={quantity!r} is invalid: valid values are 'displacement', 'velocity', "
                          "'acceleration'")
     ma, fr = study.modal, study.response
-    f = fr.frequency_hz
     data = getattr(fr, quantity)
-    g = gear_geometry(study.params)
+    fig, axes, tab = _frf_layout(fig, 2 if rotations else 1, show_table, figsize)
+    unit_t, unit_r = _UNITS[quantity]
+    panels = [(axes[0], ("y_p", "y_g"), unit_t)] + ([(axes[1], ("theta_p", "theta_g"), unit_r)] if rotations else [])
+    gmf = gear_geometry(study.params).gmf_hz
+    for ax, dofs, unit in panels:
+        _frf_panel(ax, fr.frequency_hz, {d: data[DOF_NAMES.index(d)] for d in dofs}, f"|{quantity}| ({unit})")
+        _mark_frequencies(ax, ma, gmf, float(fr.frequency_hz.max()), labels=ax is axes[0])
+    if rotations:
+        axes[0].tick_params(labelbottom=False)
+        if legend:
+            axes[0].legend(loc="lower right", fontsize=8, ncols=2)
+    if legend:
+        axes[-1].legend(handles=axes[-1].get_legend_handles_labels()[0] + _marker_proxies(), loc="lower right",
+                        fontsize=8, ncols=2)
+    axes[-1].set_xlabel(LABELS["f_hz"])
+    p = study.params
+    axes[0].set_title(f"{quantity.capitalize()} per N of harmonic mesh force (k_bx = {p.k_bx:.3g} N/m, "
+                      f"k_by = {p.k_by:.3g} N/m)", fontsize=9, pad=12)
+    if tab is not None:
+        tab.set_axis_off()
+        tab.text(0.0, 1.0, "Modes of the mean system\n\n" + modal_table(ma).replace(" (time constant", "\n  (tau"),
+                 family="monospace", fontsize=8, ha="left", va="top", transform=tab.transAxes)
+    return fig
 
-    n_rows = 2 if rotations else 1
+
+def _frf_layout(fig: Figure | None, n_rows: int, show_table: bool,
+                figsize: tuple[float, float] | None) -> tuple[Figure, list[Axes], Axes | None]:
+    """Rows of plots sharing x, and the table's axes beside them (fixed margins: the widget redraws it)."""
     if fig is None:
         # A fixed layout (not "constrained"): this figure is redrawn by the modes widget and must be fast.
         if figsize is None:
-            figsize = ((10.5 if show_table else 7.5), (5.6 if rotations else 3.4))
+            figsize = ((10.5 if show_table else 7.5), (5.6 if n_rows == 2 else 3.4))
         fig = plt.figure(figsize=figsize)
     h = fig.get_size_inches()[1]
     margins = dict(bottom=0.5 / h, top=1.0 - 0.45 / h, hspace=0.08)
@@ -135,51 +160,36 @@ def frequency_response_figure(
     else:
         gs = fig.add_gridspec(n_rows, 1, left=0.11, right=0.98, **margins)
     axes = [fig.add_subplot(gs[i, 0]) for i in range(n_rows)]
-    tab = fig.add_subplot(gs[:, 1]) if show_table else None
     for ax in axes[1:]:
         ax.sharex(axes[0])
-    unit_t, unit_r = _UNITS[quantity]
-    panels = [(axes[0], ("y_p", "y_g"), unit_t)] + ([(axes[1], ("theta_p", "theta_g"), unit_r)] if rotations else [])
-    for ax, dofs, unit in panels:
-        for dof in dofs:
-            row = DOF_NAMES.index(dof)
-            ax.semilogy(fr.frequency_hz, np.abs(data[row]), color=_DOF_COLORS[dof], lw=1.5,
-                        ls="-" if dof.endswith("_p") else "--", label=_DOF_TEX[dof])
-        _mark_frequencies(ax, ma, g.gmf_hz, float(f.max()), labels=ax is axes[0])
-        ax.set_ylabel(f"|{quantity}| ({unit})")
-        ax.grid(alpha=0.3)
-        ax.yaxis.set_minor_locator(NullLocator())  # fewer ticks and no mathtext labels: faster redraws
-        ax.yaxis.set_major_formatter(LogFormatter())
-        ax.yaxis.set_major_locator(LogLocator(numticks=6))
-        ax.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
-        ax.set_xlim(float(f.min()), float(f.max()))
-        top = max(float(np.abs(data[DOF_NAMES.index(d)]).max()) for d in dofs)
-        if top > 0:  # keep four decades below the largest value (the low-frequency tail is not of interest)
-            ax.set_ylim(top * 1e-4, top * 3.0)
-    proxies = [
+    return fig, axes, (fig.add_subplot(gs[:, 1]) if show_table else None)
+
+
+def _frf_panel(ax: Axes, f: NDArray[np.float64], curves: dict[str, NDArray[np.complex128]], ylabel: str) -> None:
+    """|response| of each DOF on a log scale, four decades below the largest value."""
+    for dof, values in curves.items():
+        ax.semilogy(f, np.abs(values), color=_DOF_COLORS[dof], lw=1.5, ls="-" if dof.endswith("_p") else "--",
+                    label=_DOF_TEX[dof])
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.yaxis.set_minor_locator(NullLocator())  # fewer ticks and no mathtext labels: faster redraws
+    ax.yaxis.set_major_formatter(LogFormatter())
+    ax.yaxis.set_major_locator(LogLocator(numticks=6))
+    ax.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
+    ax.set_xlim(float(f.min()), float(f.max()))
+    top = max(float(np.abs(v).max()) for v in curves.values())
+    if top > 0:  # the low-frequency tail is not of interest
+        ax.set_ylim(top * 1e-4, top * 3.0)
+
+
+def _marker_proxies() -> list[Line2D]:
+    return [
         Line2D([], [], color=COLORS["mode"], ls=":", label="our modes (mean system)"),
         Line2D([], [], color=COLORS["mode"], ls=(0, (1, 4)), lw=0.8, label="our x modes (not excited)"),
         Line2D([], [], color=COLORS["paper"], ls="--",
                label=f"paper: {PAPER['mode_1_hz']:g} Hz, {PAPER['mode_5_hz']:g} Hz"),
         Line2D([], [], color="black", ls="-.", label="GMF, 2xGMF"),
     ]
-    if rotations:
-        axes[0].tick_params(labelbottom=False)
-        if legend:
-            axes[0].legend(loc="lower right", fontsize=8, ncols=2)
-    if legend:
-        axes[-1].legend(handles=axes[-1].get_legend_handles_labels()[0] + proxies, loc="lower right", fontsize=8,
-                        ncols=2)
-    axes[-1].set_xlabel(LABELS["f_hz"])
-    kind = {"displacement": "Displacement", "velocity": "Velocity", "acceleration": "Acceleration"}[quantity]
-    p = study.params
-    axes[0].set_title(f"{kind} per N of harmonic mesh force (k_bx = {p.k_bx:.3g} N/m, k_by = {p.k_by:.3g} N/m)",
-                      fontsize=9, pad=12)
-    if tab is not None:
-        tab.set_axis_off()
-        tab.text(0.0, 1.0, "Modes of the mean system\n\n" + modal_table(ma).replace(" (time constant", "\n  (tau"),
-                 family="monospace", fontsize=8, ha="left", va="top", transform=tab.transAxes)
-    return fig
 
 
 def modes_vs_bearing_stiffness_figure(scan: StiffnessScan, *, ax: Axes | None = None) -> Figure:
