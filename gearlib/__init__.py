@@ -1,7 +1,27 @@
 """gearlib: the 6-DOF spur-gear model of Hamad, Brethee & Ibrahim (2021), corrected and tested.
 
 The light modules (parameters, geometry, mesh, friction) import with NumPy only; the solvers import
-SciPy and run the SymPy derivation on first use, so ``import gearlib`` stays fast.
+SciPy and run the SymPy derivation on first use, so ``import gearlib`` stays fast. The model core
+needs NumPy, SciPy and SymPy; ``gearlib.figures`` adds Matplotlib and ``gearlib.widgets`` ipywidgets
+(the extras ``gearlib[figures]`` and ``gearlib[widgets]``).
+
+Layer map (:data:`LAYERS`, enforced by ``tests/test_layers.py``): a module imports only from its own
+layer's lower neighbours and from layers below it, never from a layer above.
+
+====  ==========================================================  =====================================
+ 0    ``paper``, ``involute``, ``equations``, ``spectra``          the paper's numbers; formulas; the SymPy derivation; FFT
+ 1    ``parameters``                                               the one input of every solver
+ 2    ``geometry``                                                 derived geometry and kinematics
+ 3    ``mesh``                                                     contact positions, stiffness, damping
+ 4    ``friction``                                                 arms, sliding velocity, friction factors
+ 5    ``system``                                                   the derivation as numeric matrices
+ 6    ``modal``, ``periodic``, ``simulation``, ``sweep``           solvers: modes, steady state, time, speed
+ 7    ``studies``                                                  friction comparison, scans; the Response protocol
+ 8    ``identification``, ``variants``, ``scorecard``              studies of the paper's numbers
+ 9    ``__main__``                                                 the command line
+ P1   ``figures.*``                                                draw results (any core layer, never widgets)
+ P2   ``widgets.*``                                                controls -> a study -> a figure
+====  ==========================================================  =====================================
 """
 
 from __future__ import annotations
@@ -15,7 +35,6 @@ from .friction import (
     friction_coefficients,
     friction_factors,
     friction_force,
-    friction_power,
     friction_torques,
     sliding_velocity,
 )
@@ -33,10 +52,28 @@ from .parameters import PARAMETER_NAMES, GearParameters
 
 __version__ = "0.1.0"
 
+#: The layers of the package, lowest first (see the module docstring); within a layer, modules may
+#: import one another only as long as there is no cycle.
+LAYERS: tuple[tuple[str, ...], ...] = (
+    ("paper", "involute", "equations", "spectra"),
+    ("parameters",),
+    ("geometry",),
+    ("mesh",),
+    ("friction",),
+    ("system",),
+    ("modal", "periodic", "simulation", "sweep"),
+    ("studies",),
+    ("identification", "variants", "scorecard"),
+    ("__main__",),
+    ("figures",),
+    ("widgets",),
+)
+
 _LAZY = {
     "derive_equations": "equations",
     "DOF_NAMES": "equations",
     "gear_system": "system",
+    "friction_power": "system",
     "modal_analysis": "modal",
     "frequency_response": "modal",
     "periodic_steady_state": "periodic",
@@ -59,7 +96,7 @@ __all__ = [
     "GearParameters", "PARAMETER_NAMES", "Geometry", "gear_geometry",
     "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping", "mean_mesh_stiffness", "static_mesh_load",
     "switching_times", "FrictionFactors", "friction_arms", "sliding_velocity", "friction_coefficients",
-    "friction_factors", "friction_force", "friction_torques", "friction_power", *_LAZY,
+    "friction_factors", "friction_force", "friction_torques", *_LAZY,
 ]
 
 

@@ -19,7 +19,10 @@ the nominal motion is then
 
 Eq. (14) as printed adds T_fg with the pinion's sign (-rho_g mu N), which gives
 P_f = -mu N (rho_p omega_p + rho_g omega_g), positive for half of each cycle. The parameter
-``friction_torque_sign`` selects the derived (``"dissipative"``) or the printed sign.
+``friction_torque_sign`` selects the derived (``"dissipative"``) or the printed sign. The power is
+computed from the derived equations of motion, not from these lines, by
+:func:`gearlib.system.friction_power` (also ``gearlib.friction_power``); its tests check it against
+-mu0 N |V_s| and never positive.
 
 Equal load sharing: N_i = N / n for the n pairs in contact, so F_f = N sum(mu_i) / n,
 T_fp = N sum(mu_i rho_p,i) / n and T_fg = N sum(mu_i rho_g,i) / n. The three load-normalised sums
@@ -47,7 +50,6 @@ __all__ = [
     "friction_factors",
     "friction_force",
     "friction_torques",
-    "friction_power",
     "gear_torque_sign",
 ]
 
@@ -162,15 +164,3 @@ def friction_torques(
 def gear_torque_sign(p: GearParameters) -> float:
     """+1 for the derived, dissipative sign of T_fg in the gear's equation, -1 for the printed Eq. (14)."""
     return 1.0 if p.friction_torque_sign == "dissipative" else -1.0
-
-
-def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Power of the friction loads on the nominal rotation, W (<= 0 for the dissipative sign).
-
-    Computed from the equations of motion as derived (:mod:`gearlib.equations`: the friction terms
-    times the nominal rates), so it tests the signs the model actually uses; the first call runs the
-    SymPy derivation (about a second).
-    """
-    from .system import friction_power_on_nominal_motion
-
-    return friction_power_on_nominal_motion(t, mesh_force, p)

@@ -21,6 +21,7 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 
+from .involute import contact_path
 from .paper import PRINTED_CONTACT_RATIO
 from .parameters import GearParameters
 
@@ -28,7 +29,7 @@ __all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "
 
 
 def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
-    """Arms at the ends of the path of contact and the contact ratio.
+    """Arms at the ends of the path of contact and the contact ratio of ``p`` (:func:`gearlib.involute.contact_path`).
 
     Returns
     -------
@@ -36,14 +37,7 @@ def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
         AC = rho_p at the start of contact (m, Eq. 1), FB = rho_g at the end of contact (m, Eq. 2),
         contact ratio = path length / base pitch (dimensionless).
     """
-    alpha = math.radians(p.alpha_deg)
-    r_bp, r_bg = p.r_p * math.cos(alpha), p.r_g * math.cos(alpha)
-    r_ap, r_ag = p.r_p + p.h_a, p.r_g + p.h_a
-    n1n2 = (p.r_p + p.r_g) * math.sin(alpha)
-    ac = n1n2 - math.sqrt(r_ag**2 - r_bg**2)
-    fb = n1n2 - math.sqrt(r_ap**2 - r_bp**2)
-    base_pitch = 2.0 * math.pi * r_bp / p.z_p
-    return ac, fb, (n1n2 - ac - fb) / base_pitch
+    return contact_path(p.z_p, p.r_p, p.r_g, p.alpha_deg, p.h_a)
 
 
 def contact_ratio_of(p: GearParameters) -> float:

@@ -48,6 +48,8 @@ import numbers
 from dataclasses import asdict, dataclass, field, fields, replace
 from typing import Any, Literal
 
+from .involute import contact_path
+
 __all__ = ["GearParameters", "PARAMETER_NAMES", "parse_assignment"]
 
 DampingForm = Literal["equivalent-mass", "as-printed"]
@@ -143,16 +145,13 @@ class GearParameters:
         self._check_geometry()
 
     def _check_geometry(self) -> None:
-        # Imported here: geometry depends on parameters, not the other way round.
-        from .geometry import contact_path_of
-
         module_p, module_g = 2 * self.r_p / self.z_p, 2 * self.r_g / self.z_g
         if abs(module_g / module_p - 1.0) > 0.01:
             raise ValueError(
                 f"r_g={self.r_g!r} with z_g={self.z_g!r} gives module {module_g * 1e3:.4f} mm but the pinion's "
                 f"is {module_p * 1e3:.4f} mm: meshing wheels need equal modules (valid: within 1 %)"
             )
-        start_arm, end_arm, eps = contact_path_of(self)
+        start_arm, end_arm, eps = contact_path(self.z_p, self.r_p, self.r_g, self.alpha_deg, self.h_a)
         if start_arm <= 0.0 or end_arm <= 0.0:
             raise ValueError(
                 f"h_a={self.h_a!r}: the tip circles reach beyond the base-circle tangent points N1N2 "

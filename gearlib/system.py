@@ -33,7 +33,7 @@ from .parameters import GearParameters
 
 __all__ = [
     "GearSystem", "SegmentMatrices", "MeshCoefficients", "gear_system", "bearing_damping", "model_constants",
-    "parameter_values", "friction_power_on_nominal_motion",
+    "parameter_values", "friction_power",
 ]
 
 
@@ -288,11 +288,13 @@ def gear_system(p: GearParameters) -> GearSystem:
     return GearSystem(p, shell.geometry, red)
 
 
-def friction_power_on_nominal_motion(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Power of the friction loads on the nominal rotation, W, from the derived equations of motion.
+def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
+    """Power of the friction loads on the nominal rotation, W (<= 0 for the dissipative sign).
 
-    :attr:`SymbolicModel.friction_power_factor` evaluated with the friction factors at ``t`` (s),
-    times the mesh force (N). Public as :func:`gearlib.friction.friction_power`.
+    Computed from the equations of motion as derived (:attr:`SymbolicModel.friction_power_factor`:
+    the friction terms times the nominal rates), with the friction factors at ``t`` (s) and the mesh
+    force ``mesh_force`` (N), so it tests the signs the model actually uses. The first call runs the
+    SymPy derivation (about a second).
     """
     ff = friction_factors(t, p)
     n = np.asarray(mesh_force, dtype=float)

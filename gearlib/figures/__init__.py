@@ -5,3 +5,10 @@ returns the ``Figure``. They draw; they compute nothing the model core does not 
 The widgets' views in :mod:`gearlib.figures.response_views` are the exception to "one call, one
 figure": built once, they update their figure in place on every slider move.
 """
+
+try:
+    import matplotlib  # noqa: F401
+except ImportError as exc:  # pragma: no cover - exercised in a subprocess by the tests
+    raise ImportError(
+        "gearlib.figures needs matplotlib, which the model core does not: pip install 'gearlib[figures]'"
+    ) from exc

@@ -19,13 +19,13 @@ from ..friction import (
     friction_arms,
     friction_coefficients,
     friction_force,
-    friction_power,
     friction_torques,
     sliding_velocity,
 )
 from ..geometry import gear_geometry
 from ..mesh import contact_positions, mesh_segments, static_mesh_load, switching_times
 from ..parameters import GearParameters
+from ..system import friction_power
 from ._style import COLORS, LABELS, new_axes, new_figure
 
 __all__ = [
