@@ -253,9 +253,12 @@ def printed_equations() -> tuple[Any, ...]:
     sm = derive_equations()
     t = sm.t
     theta_p, theta_g, y_p, y_g, x_p, x_g = sm.coordinates
-    (I_p, I_g, m_p, m_g, r_bp, r_bg, k_xp, k_yp, k_xg, k_yg, c_xp, c_yp, c_xg, c_yg,
-     T_p0, T_g, k_fb, omega_p, _sigma) = sm.parameters
-    K_m, C_m, mu, a_p, a_g = sm.coefficients
+    sym = {s.name: s for s in sm.parameters + sm.coefficients}  # by name: the order cannot drift
+    I_p, I_g, m_p, m_g, r_bp, r_bg = (sym[n] for n in ("I_p", "I_g", "m_p", "m_g", "r_bp", "r_bg"))
+    k_xp, k_yp, k_xg, k_yg = (sym[n] for n in ("k_xp", "k_yp", "k_xg", "k_yg"))
+    c_xp, c_yp, c_xg, c_yg = (sym[n] for n in ("c_xp", "c_yp", "c_xg", "c_yg"))
+    T_p0, T_g, k_fb, omega_p = (sym[n] for n in ("T_p0", "T_g", "k_fb", "omega_p"))
+    K_m, C_m, mu, a_p, a_g = (sym[n] for n in ("K_m", "C_m", "mu", "a_p", "a_g"))
     d = lambda e: sp.diff(e, t)  # noqa: E731
     delta = r_bp * theta_p - r_bg * theta_g + y_p - y_g
     N = K_m * delta + C_m * d(delta)

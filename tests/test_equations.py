@@ -16,6 +16,11 @@ def _random_values(rng, sm):
     return {s: float(rng.uniform(0.5, 2.0)) for s in list(sm.parameters) + list(sm.coefficients)}
 
 
+def _sym(sm, name):
+    """A symbol of the derivation by its name."""
+    return {s.name: s for s in sm.parameters + sm.coefficients}[name]
+
+
 def test_symbolic_matrices_equal_numeric_functions(sm):
     rng = np.random.default_rng(1)
     sys_ = gear_system(GearParameters())
@@ -31,7 +36,7 @@ def test_symbolic_matrices_equal_numeric_functions(sm):
 
 
 def test_mass_matrix_is_diagonal_inertias(sm):
-    I_p, I_g, m_p, m_g = sm.parameters[:4]
+    I_p, I_g, m_p, m_g = (_sym(sm, n) for n in ("I_p", "I_g", "m_p", "m_g"))
     assert sm.M == sp.diag(I_p, I_g, m_p, m_g, m_p, m_g)
 
 
@@ -39,7 +44,7 @@ def test_derived_equals_printed_except_the_two_errata(sm):
     t = sm.t
     derived = [sp.expand(e.lhs - e.rhs) for e in sm.equations]
     printed = [sp.expand(r) for r in printed_equations()]
-    sigma = sm.parameters[-1]
+    sigma = _sym(sm, "sigma")
     # Eqs. 13, 15, 16 and 18 agree exactly.
     for i in (0, 2, 3, 5):
         assert sp.simplify(derived[i] - printed[i]) == 0
@@ -48,7 +53,7 @@ def test_derived_equals_printed_except_the_two_errata(sm):
     assert sp.simplify(derived[1].subs(sigma, 1) - printed[1]) != 0
     # Eq. 17 as printed carries y_p in its bearing terms: replacing y by x there recovers ours.
     y_p, x_p = sm.coordinates[2], sm.coordinates[4]
-    k_xp, c_xp = sm.parameters[6], sm.parameters[10]
+    k_xp, c_xp = _sym(sm, "k_xp"), _sym(sm, "c_xp")
     fixed = printed[4] - (c_xp * sp.diff(y_p, t) + k_xp * y_p) + (c_xp * sp.diff(x_p, t) + k_xp * x_p)
     assert sp.simplify(derived[4] - fixed) == 0
     assert sp.simplify(derived[4] - printed[4]) != 0
@@ -57,7 +62,7 @@ def test_derived_equals_printed_except_the_two_errata(sm):
 def test_time_cancels_and_stiffness_factors_through_s(sm):
     assert not any(e.has(sm.t) for e in sm.K) and not any(e.has(sm.t) for e in sm.f)
     # The rigid rotation phi_p = r_bg / r_bp phi_g (s = 0) is in the null space of K.
-    r_bp, r_bg = sm.parameters[4], sm.parameters[5]
+    r_bp, r_bg = _sym(sm, "r_bp"), _sym(sm, "r_bg")
     rigid = sp.Matrix([r_bg, r_bp, 0, 0, 0, 0])
     assert (sm.K * rigid).applyfunc(sp.simplify) == sp.zeros(6, 1)
     assert (sm.K_reduced * sm.P - sm.K).applyfunc(sp.simplify) == sp.zeros(6, 6)
