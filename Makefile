@@ -97,9 +97,20 @@ scorecard: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_steady_state.py
 
-lab: $(STAMP)
-	$(PIP) install --quiet -c requirements/lock.txt -e ".[lab]"
-	$(VENV)/bin/jupyter lab book/
+# JupyterLab on the chapters: installed once into .venv (no editable reinstall of gearlib), the
+# stored notebooks trusted (so their figures and widget views show on opening), widget state saved
+# with the notebook, and --allow-root only when run as root.
+LAB_STAMP := $(VENV)/.lab-installed
+LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings/overrides.json
+$(LAB_STAMP): $(STAMP) requirements/lock.txt
+	$(PIP) install --quiet -c requirements/lock.txt jupyterlab
+	mkdir -p $(dir $(LAB_SETTINGS))
+	printf '%s\n' '{"@jupyter-widgets/jupyterlab-manager:plugin": {"saveState": true}}' > $(LAB_SETTINGS)
+	touch $@
+
+lab: $(LAB_STAMP)
+	$(VENV)/bin/jupyter trust book/*.ipynb
+	$(VENV)/bin/jupyter lab $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) book/
 
 clean:
 	rm -rf _build .pytest_cache book/_static_vendor $(OLDEST_VENV)
