@@ -16,7 +16,7 @@ PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 HTML := _build/html
 
-.PHONY: book test test-unit test-oldest test-notebooks test-book test-browser build-book vendor chromium \
+.PHONY: book test test-unit test-oldest test-notebooks views test-book test-browser build-book vendor chromium \
         placeholders open lab notebooks bench scorecard clean
 
 $(STAMP): pyproject.toml requirements/lock.txt
@@ -97,20 +97,29 @@ scorecard: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_steady_state.py
 
-# JupyterLab on the chapters: installed once into .venv (no editable reinstall of gearlib), the
-# stored notebooks trusted (so their figures and widget views show on opening), widget state saved
-# with the notebook, and --allow-root only when run as root.
+# JupyterLab on the chapters' views (below): installed once into .venv (no editable reinstall of
+# gearlib), the views trusted (so their figures and widget views show on opening), widget state saved
+# with the notebook, and --allow-root only when run as root. Saving a view changes no tracked file.
 LAB_STAMP := $(VENV)/.lab-installed
 LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings/overrides.json
 $(LAB_STAMP): $(STAMP) requirements/lock.txt
 	$(PIP) install --quiet -c requirements/lock.txt jupyterlab
 	mkdir -p $(dir $(LAB_SETTINGS))
-	printf '%s\n' '{"@jupyter-widgets/jupyterlab-manager:plugin": {"saveState": true}}' > $(LAB_SETTINGS)
+	printf '%s\n' '{"@jupyter-widgets/jupyterlab-manager:plugin": {"saveState": true},' \
+	    '"@jupyterlab/apputils-extension:notification": {"fetchNews": "false", "checkForUpdates": false}}' \
+	    > $(LAB_SETTINGS)
 	touch $@
 
-lab: $(LAB_STAMP)
-	$(VENV)/bin/jupyter trust book/*.ipynb
-	$(VENV)/bin/jupyter lab $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) book/
+lab: $(LAB_STAMP) views
+	$(VENV)/bin/jupyter trust $(VIEWS)/*.ipynb
+	$(VENV)/bin/jupyter lab $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) $(VIEWS)/
+
+# The chapters as JupyterLab and JupyterLite show them (scripts/chapter_views.py): prose numbers,
+# figures, exercises and references rendered from the stored outputs, the glue bookkeeping removed.
+# Build products in _build/views; the chapter sources in book/ stay the one source.
+VIEWS := _build/views
+views: $(STAMP)
+	$(PY) scripts/chapter_views.py $(VIEWS)
 
 clean:
 	rm -rf _build .pytest_cache book/_static_vendor $(OLDEST_VENV)

@@ -249,3 +249,30 @@ def test_widgets_rendered(docname):
     assert n_drawn >= n_saved, (
         f"{docname}: {n_saved} figures saved in widget outputs, {n_drawn} drawn in the page"
     )
+
+
+def test_chapter_views_number_figures_equations_and_exercises_as_the_book_does():
+    """The views (scripts/chapter_views.py) number what they render; the built pages are the reference."""
+    import importlib.util
+    import re
+    import sys
+
+    spec = importlib.util.spec_from_file_location("chapter_views", ROOT / "scripts" / "chapter_views.py")
+    cv = importlib.util.module_from_spec(spec)
+    sys.modules["chapter_views"] = cv
+    spec.loader.exec_module(cv)
+    numbering = cv.number_book(cv.chapters())
+    found = {"figures": {}, "equations": {}, "exercises": {}}
+    for path in cv.chapters():
+        html = (HTML_DIR / "book" / f"{path.stem}.html").read_text()
+        for label, number in re.findall(r'<figure[^>]*id="([\w-]+)"[^>]*>.*?caption-number">(Fig\. [\d.]+)', html, re.S):
+            found["figures"][label] = number
+        for number, label in re.findall(r'class="eqno">\(([\d.]+)\)<a class="headerlink" href="#equation-([\w-]+)"',
+                                        html):
+            found["equations"][label] = f"({number})"
+        for label, number in re.findall(
+                r'id="([\w-]+)"[^>]*>\s*<p class="admonition-title">\s*<span class="caption-number">(Exercise [\d.]+)', html):
+            found["exercises"][label] = number.strip()
+    assert found["figures"] == numbering.figures and len(numbering.figures) >= 20
+    assert found["equations"] == numbering.equations and len(numbering.equations) >= 40
+    assert found["exercises"] == numbering.exercises and len(numbering.exercises) >= 20
