@@ -14,6 +14,7 @@ exclude_patterns:
   - tests
   - "**.ipynb_checkpoints"
   - book/_static_vendor
+  - book/_ext
   - scripts
   - gearlib
   - requirements
@@ -59,6 +60,9 @@ sphinx:
   extra_extensions:
     - sphinx_exercise
     - sphinxcontrib.bibtex
+  # book/_ext/live_links.py: the "run this chapter live" link and the note under every widget.
+  local_extensions:
+    live_links: book/_ext/
   config:
     # sphinxcontrib.bibtex is added by Jupyter Book when bibtex_bibfiles is set.
     bibtex_reference_style: author_year

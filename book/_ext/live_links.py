@@ -1,0 +1,58 @@
+"""Sphinx extension: the way from a chapter page to its live version.
+
+Every chapter page gets, under its title, a link that opens the chapter in the in-browser
+(JupyterLite) version of the book, served from ``lite/`` beside the pages; every cell with a widget
+gets a one-line note that its sliders recompute only there or in ``make lab`` (on the static page
+they move, but no Python runs behind them).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+LIVE_ROOT = "lite"  # the JupyterLite site, relative to the HTML root
+_WIDGET_OUTPUT = re.compile(
+    r'(<div class="cell_output docutils container">)'
+    r'(?=(?:(?!<div class="cell[ "]).)*?application/vnd\.jupyter\.widget-view\+json)',  # within one cell
+    re.S,
+)
+
+
+def live_url(pagename: str) -> str:
+    """Relative URL of the live version of chapter ``pagename`` (e.g. ``book/spectra``)."""
+    depth = pagename.count("/")
+    notebook = pagename.rsplit("/", 1)[-1] + ".ipynb"
+    return "../" * depth + f"{LIVE_ROOT}/notebooks/index.html?path={notebook}"
+
+
+def _banner(pagename: str) -> str:
+    return (
+        '<div class="admonition tip live-link"><p class="admonition-title">Run this chapter</p>'
+        f'<p><a class="reference external" href="{live_url(pagename)}">Run this chapter live in your browser</a>'
+        " &mdash; no installation, nothing leaves your computer; the first start takes about half a minute "
+        "(the page must be served over http: <code>make serve</code>). "
+        "Or open it in JupyterLab with <code>make lab</code>.</p></div>"
+    )
+
+
+_NOTE = ('<p class="widget-note"><em>On this static page the sliders move but nothing is recomputed: '
+         "use the live version (link at the top of the page) or <code>make lab</code>.</em></p>")
+
+
+def add_live_links(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
+    if doctree is None or not pagename.startswith("book/"):
+        return
+    source = app.env.doc2path(pagename)
+    if not str(source).endswith(".ipynb"):
+        return
+    body = context.get("body", "")
+    end_of_title = body.find("</h1>")
+    if end_of_title >= 0:
+        body = body[: end_of_title + 5] + _banner(pagename) + body[end_of_title + 5:]
+    context["body"] = _WIDGET_OUTPUT.sub(lambda m: _NOTE + m.group(1), body)
+
+
+def setup(app: Any) -> dict:
+    app.connect("html-page-context", add_live_links)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
