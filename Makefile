@@ -16,7 +16,7 @@ PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 HTML := _build/html
 
-.PHONY: book test test-unit test-oldest test-notebooks views test-book test-browser build-book vendor chromium \
+.PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
         placeholders open lab notebooks bench scorecard clean
 
 $(STAMP): pyproject.toml requirements/lock.txt
@@ -25,9 +25,32 @@ $(STAMP): pyproject.toml requirements/lock.txt
 	$(PIP) install --quiet -c requirements/lock.txt -e ".[test,book]"
 	touch $(STAMP)
 
-book: $(STAMP) build-book
-	@echo "Book built: file://$(CURDIR)/$(HTML)/index.html"
+book: $(STAMP) build-book lite
+	@echo "Book built: file://$(CURDIR)/$(HTML)/index.html (static pages); the live chapters need http: make serve"
 	@-$(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)/index.html" >/dev/null 2>&1 || true
+
+# The in-browser version (JupyterLite + Pyodide 0.27.7, offline) in $(HTML)/lite, from the chapter
+# views and a gearlib wheel of this checkout; every file verified against pinned hashes
+# (scripts/build_lite.py). Its own venv: requirements/lite.txt, exact versions, --no-deps.
+LITE_VENV := .venv-lite
+LITE_STAMP := $(LITE_VENV)/.installed
+$(LITE_STAMP): requirements/lite.txt
+	rm -rf $(LITE_VENV)
+	$(PYTHON) -m venv $(LITE_VENV)
+	$(LITE_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(LITE_VENV)/bin/python -m pip install --quiet --no-deps -r requirements/lite.txt
+	$(LITE_VENV)/bin/python -m pip check
+	touch $@
+
+lite: $(LITE_STAMP) views
+	@command -v npm >/dev/null || (apt-get update && apt-get install -y npm)
+	$(LITE_VENV)/bin/python scripts/build_lite.py --views $(VIEWS) --site $(HTML)/lite
+
+# JupyterLite does not run from file://: serve the built book on 127.0.0.1.
+serve:
+	@test -f $(HTML)/lite/index.html || $(MAKE) book
+	@echo "Serving the book at http://127.0.0.1:8000/  (Ctrl-C stops)"
+	$(PY) -m http.server --bind 127.0.0.1 --directory $(HTML) 8000
 
 # MathJax, RequireJS and the ipywidgets html-manager, fetched from the npm registry into the
 # git-ignored book/_static_vendor/ so that the built pages need no internet (see _config.yml).
@@ -72,7 +95,12 @@ test-notebooks: $(STAMP)
 	    --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
-test-book: build-book test-browser
+test-book: build-book lite test-browser test-live
+
+# Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
+test-live: $(STAMP) chromium
+	@test -f $(HTML)/lite/index.html || $(MAKE) lite
+	$(PY) -m pytest -q -p no:cacheprovider tests/test_live_book.py
 
 # Headless Chromium, network blocked, over every page of the built book (builds it if missing).
 test-browser: $(STAMP) chromium
@@ -122,4 +150,4 @@ views: $(STAMP)
 	$(PY) scripts/chapter_views.py $(VIEWS)
 
 clean:
-	rm -rf _build .pytest_cache book/_static_vendor $(OLDEST_VENV)
+	rm -rf _build .pytest_cache book/_static_vendor .cache $(OLDEST_VENV) $(LITE_VENV)

@@ -274,7 +274,7 @@ def view(path: Path, numbering: Numbering, bib: dict[str, tuple[str, str]]) -> n
     out.cells = []
     for cell in nb.cells:
         tags = cell.metadata.get("tags", [])
-        if "remove-cell" in tags:
+        if "remove-cell" in tags and cell.cell_type != "code":
             continue
         if cell.cell_type == "markdown":
             ctx = _Context(numbering, bib, values, images, path.stem)
@@ -286,7 +286,8 @@ def view(path: Path, numbering: Numbering, bib: dict[str, tuple[str, str]]) -> n
             c.outputs = [o for o in c.outputs if not any(k.startswith(RECORD) for k in o.get("data", {}))]
             if not c.source.strip() and not c.outputs:
                 continue
-            if "remove-input" in tags or "hide-input" in tags:
+            # A removed cell may still define what later cells use: it stays, folded away.
+            if {"remove-input", "hide-input", "remove-cell"} & set(tags):
                 c.metadata.setdefault("jupyter", {})["source_hidden"] = True
         out.cells.append(c)
     for i, cell in enumerate(out.cells):

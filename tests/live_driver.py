@@ -1,0 +1,259 @@
+"""Drive the live (JupyterLite) chapters in headless Chromium: shared by the test and the benchmark.
+
+Serves the built book (``_build/html``) on 127.0.0.1 with a counting static server, opens a chapter
+in the live site, runs all its cells, waits for the in-browser kernel, and drags a widget slider,
+reading the widget's PNG before and after. No browser download: Debian's Chromium through the PyPI
+``playwright`` package. ``exposeAppInBrowser`` is switched on in the served ``jupyter-lite.json``
+only (the file on disk is unchanged), so that the state of the notebook can be read.
+"""
+
+from __future__ import annotations
+
+import base64
+import hashlib
+import http.server
+import json
+import shutil
+import threading
+import time
+from collections import defaultdict
+from pathlib import Path
+from urllib.parse import unquote, urlparse
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
+#: The slider each live chapter's test drags, by its label.
+SLIDERS = {"mesh_stiffness.ipynb": "k_pair (N/m)", "time_response.ipynb": "μ0", "gaps.ipynb": "μ0"}
+
+
+# ---- a counting static server ------------------------------------------------------------------
+class Counter:
+    def __init__(self):
+        self.lock = threading.Lock()
+        self.reset()
+
+    def reset(self):
+        with self.lock:
+            self.requests = []  # (path, status, body bytes)
+
+    def add(self, path, status, n):
+        with self.lock:
+            self.requests.append((path, status, n))
+
+    def total(self):
+        with self.lock:
+            return sum(n for _, _, n in self.requests)
+
+    def by_file(self):
+        out = defaultdict(int)
+        with self.lock:
+            for p, _, n in self.requests:
+                out[p] += n
+        return dict(out)
+
+
+COUNTER = Counter()
+NOT_FOUND = []
+CURRENT = {"run": "-"}
+
+
+
+class Handler(http.server.SimpleHTTPRequestHandler):
+    extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
+                      ".wasm": "application/wasm", ".whl": "application/octet-stream",
+                      ".mjs": "text/javascript", ".json": "application/json"}
+
+    def send_head(self):
+        # Test-only: serve jupyter-lite.json with exposeAppInBrowser so the test can read the
+        # notebook model through window.jupyterapp. The file on disk is unchanged.
+        if urlparse(self.path).path.endswith("/jupyter-lite.json"):
+            path = Path(self.translate_path(self.path))
+            if path.is_file():
+                body = json.loads(path.read_text())
+                body.setdefault("jupyter-config-data", {})["exposeAppInBrowser"] = "true"
+                data = json.dumps(body).encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                import io
+                return io.BytesIO(data)
+        return super().send_head()
+
+    def copyfile(self, source, outputfile):
+        n = 0
+        while chunk := source.read(1 << 16):
+            outputfile.write(chunk)
+            n += len(chunk)
+        COUNTER.add(unquote(urlparse(self.path).path), 200, n)
+
+    def send_error(self, code, message=None, explain=None):
+        if code == 404:
+            NOT_FOUND.append(urlparse(self.path).path)
+        super().send_error(code, message, explain)
+
+    def log_message(self, *args):
+        pass
+
+
+def serve(site: Path):
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), lambda *a, **k: Handler(*a, directory=str(site), **k))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    return httpd
+
+
+# ---- page helpers ------------------------------------------------------------------------------
+JS_STATE = """() => {
+  const app = window.jupyterapp;
+  if (!app) return {ready: false};
+  const w = app.shell.currentWidget;
+  if (!w || !w.content || !w.content.model || !w.sessionContext) return {ready: false};
+  const sc = w.sessionContext;
+  const kernel = sc.session && sc.session.kernel;
+  const cells = [];
+  const m = w.content.model;
+  for (let i = 0; i < m.cells.length; i++) {
+    const c = m.cells.get(i);
+    if (c.type !== 'code') continue;
+    const outs = c.outputs.toJSON();
+    cells.push({index: i, count: c.executionCount, state: c.executionState,
+                errors: outs.filter(o => o.output_type === 'error').map(o => o.ename + ': ' + o.evalue),
+                stderr: outs.filter(o => o.output_type === 'stream' && o.name === 'stderr').map(o => [].concat(o.text).join('')),
+                stdout: outs.filter(o => o.output_type === 'stream' && o.name === 'stdout').map(o => [].concat(o.text).join('')).join(''),
+                first: c.sharedModel.getSource().split('\\n')[0].slice(0, 70)});
+  }
+  return {ready: true, kernel: kernel ? kernel.status : null, kernelName: kernel ? kernel.name : null,
+          kernelDisplay: sc.kernelDisplayName, cells};
+}"""
+
+
+def wait_state(page, pred, timeout_s, what):
+    t0 = time.perf_counter()
+    while True:
+        st = page.evaluate(JS_STATE)
+        if pred(st):
+            return st
+        if time.perf_counter() - t0 > timeout_s:
+            raise TimeoutError(f"{what}: timed out after {timeout_s} s; last state {json.dumps(st)[:2000]}")
+        time.sleep(0.25)
+
+
+def kernel_exec(page, code, timeout_s=300):
+    """Run `code` in the current notebook's kernel (not as a cell); return status and streams."""
+    return page.evaluate("""async ([code, ms]) => {
+      const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+      const out = {stdout: '', stderr: '', error: null};
+      const f = kernel.requestExecute({code, store_history: false});
+      f.onIOPub = (msg) => {
+        const t = msg.header.msg_type, c = msg.content;
+        if (t === 'stream') out[c.name] += c.text;
+        if (t === 'error') out.error = c.ename + ': ' + c.evalue;
+      };
+      const timer = new Promise((_, rej) => setTimeout(() => rej(new Error('timeout')), ms));
+      const reply = await Promise.race([f.done, timer]);
+      out.status = reply.content.status;
+      return out;
+    }""", [code, int(timeout_s * 1000)])
+
+
+def widget_img_src(page):
+    return page.evaluate("""() => {
+      const img = document.querySelector('.jp-Notebook .widget-output img');
+      return img ? img.src : null; }""")
+
+
+def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="notebooks"):
+    """Open chapter `name` live (the notebooks app the book links to), run all cells, wait for the
+    kernel; with `slider` (a slider's label) also drag it. Returns what was measured."""
+    res = {"notebook": name}
+    CURRENT["run"] = name
+    t0 = time.perf_counter()
+    COUNTER.reset()
+    page.goto(f"{base}/lite/{app}/index.html?path={name}")
+    st = wait_state(page, lambda s: s.get("ready") and s.get("kernel") in ("idle",), 180, "kernel ready")
+    res["t_kernel_idle_s"] = round(time.perf_counter() - t0, 2)
+    res["kernel"] = [st["kernelName"], st["kernelDisplay"]]
+    # a "Select Kernel" dialog would block: report it
+    dialogs = page.evaluate("() => [...document.querySelectorAll('.jp-Dialog-header')].map(e => e.textContent)")
+    if dialogs:
+        res["dialogs"] = dialogs
+    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    if slider:
+        # first figure drawn by the widget (Python ran behind it)
+        n = 0
+        while widget_img_src(page) is None:
+            if time.perf_counter() - t0 > timeout_s:
+                raise TimeoutError("no widget figure")
+            n += 1
+            if n % 20 == 0:  # finished without a figure (an error stopped Run All)?
+                s = page.evaluate(JS_STATE)
+                if any(c["errors"] for c in s["cells"]) and s["kernel"] == "idle":
+                    slider = None
+                    break
+            time.sleep(0.05)
+        if slider:
+            res["t_first_widget_figure_s"] = round(time.perf_counter() - t0, 2)
+    done = lambda s: s["kernel"] == "idle" and all(c["state"] != "running" for c in s["cells"]) \
+        and any(c["count"] is not None for c in s["cells"])
+    while True:  # done, and still done a second later (Run All stops at the first error)
+        st = wait_state(page, done, timeout_s, f"{name}: run all")
+        time.sleep(1.0)
+        if done(page.evaluate(JS_STATE)):
+            break
+    res["t_run_all_done_s"] = round(time.perf_counter() - t0, 2)
+    res["code_cells"] = len(st["cells"])
+    res["errors"] = [(c["index"], c["first"], c["errors"]) for c in st["cells"] if c["errors"]]
+    res["stderr"] = [(c["index"], s[:300]) for c in st["cells"] for s in c["stderr"]]
+    res["never_ran"] = [c["index"] for c in st["cells"] if c["count"] is None]
+    res["bytes_served"] = COUNTER.total()
+    res["requests"] = len(COUNTER.requests)
+    if shots:
+        page.screenshot(path=str(shots / f"{Path(name).stem}.png"), full_page=False)
+    if slider:
+        res["slider"] = move_slider(page, slider, shots)
+    by_file = sorted(COUNTER.by_file().items(), key=lambda kv: -kv[1])
+    res["largest_transfers"] = [(p, round(n / 1e6, 2)) for p, n in by_file[:15]]
+    return res
+
+
+def move_slider(page, label, shots):
+    before = widget_img_src(page)
+    # the widget: find the slider whose description is `label`
+    # the notebook is windowed (off-screen cells are not laid out): scroll the widget's cell in
+    page.evaluate("""async () => {
+      const nb = window.jupyterapp.shell.currentWidget.content;
+      for (let i = 0; i < nb.model.cells.length; i++) {
+        const c = nb.model.cells.get(i);
+        if (c.type === 'code' && c.outputs.toJSON().some(o => o.data && o.data['application/vnd.jupyter.widget-view+json'])) {
+          nb.activeCellIndex = i; await nb.scrollToItem(i, 'start'); return i;
+        }
+      }
+    }""")
+    page.wait_for_timeout(500)
+    box = page.locator(".jp-Notebook .widget-slider", has=page.locator(".widget-label", has_text=label)).first
+    box.scroll_into_view_if_needed()
+    handle = box.locator(".noUi-handle").first
+    readout_before = box.locator(".widget-readout").first.inner_text()
+    hb = handle.bounding_box()
+    x, y = hb["x"] + hb["width"] / 2, hb["y"] + hb["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 30, y, steps=5)
+    t0 = time.perf_counter()
+    page.mouse.up()  # continuous_update=False: the value is sent on release
+    while True:
+        after = widget_img_src(page)
+        if after and after != before:
+            break
+        if time.perf_counter() - t0 > 60:
+            raise TimeoutError("slider move: figure did not change")
+        time.sleep(0.01)
+    dt = time.perf_counter() - t0
+    readout_after = box.locator(".widget-readout").first.inner_text()
+    digest = lambda s: hashlib.sha256(base64.b64decode(s.split(",", 1)[1])).hexdigest()[:16]
+    if shots:
+        page.screenshot(path=str(shots / "after_slider.png"))
+    return {"label": label, "readout": [readout_before, readout_after], "t_new_figure_s": round(dt, 3),
+            "png_sha256": [digest(before), digest(after)], "changed": digest(before) != digest(after)}
+
+

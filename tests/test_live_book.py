@@ -1,0 +1,61 @@
+"""Three chapters of the live (JupyterLite) book, in headless Chromium, with only 127.0.0.1 reachable.
+
+Each chapter is opened as a reader opens it from the book's link (``lite/notebooks/``), all its
+cells are run by the in-browser kernel (Pyodide), and its widget slider is dragged: no cell may
+raise, the widget's figure must change, and no request may leave the machine. Needs the built site
+(``make lite``) and Chromium; fails, never skips, without them. Measured numbers are recorded by
+``benchmarks/bench_live.py``, not asserted here.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from urllib.parse import urlparse
+
+import pytest
+
+from tests import live_driver as live
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
+CHAPTERS = ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"]
+
+
+@pytest.fixture(scope="module")
+def site():
+    assert (HTML_DIR / "lite" / "index.html").exists(), f"no live site in {HTML_DIR / 'lite'}: run `make lite`"
+    httpd = live.serve(HTML_DIR)
+    yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    httpd.shutdown()
+
+
+@pytest.fixture(scope="module")
+def browser_page():
+    from playwright.sync_api import sync_playwright
+
+    off_site: list[str] = []
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=live.CHROMIUM, args=live.CHROMIUM_ARGS)
+        context = browser.new_context(viewport={"width": 1400, "height": 1000})
+
+        def router(route):
+            if urlparse(route.request.url).hostname != "127.0.0.1":
+                off_site.append(route.request.url)
+                return route.abort()
+            return route.continue_()
+
+        context.route("**/*", router)
+        page = context.new_page()
+        page.off_site = off_site
+        yield page
+        browser.close()
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter):
+    result = live.run_notebook(browser_page, site, chapter, timeout_s=600, slider=live.SLIDERS[chapter])
+    assert result["errors"] == [] and result["never_ran"] == [], result
+    assert result["slider"]["changed"], result["slider"]
+    assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
+    assert browser_page.off_site == [], browser_page.off_site
