@@ -1,8 +1,8 @@
-"""Three chapters of the live (JupyterLite) book, in headless Chromium, with only 127.0.0.1 reachable.
+"""Every chapter of the live (JupyterLite) book, in headless Chromium, with only 127.0.0.1 reachable.
 
 Each chapter is opened as a reader opens it from the book's link (``lite/notebooks/``), all its
-cells are run by the in-browser kernel (Pyodide), and its widget slider is dragged: no cell may
-raise, the widget's figure must change, and no request may leave the machine. Needs the built site
+cells are run by the in-browser kernel (Pyodide), and, where it has a widget, its slider is dragged:
+no cell may raise, the widget's figure must change, and no request may leave the machine. Needs the built site
 (``make lite``) and Chromium; fails, never skips, without them. Measured numbers are recorded by
 ``benchmarks/bench_live.py``, not asserted here.
 """
@@ -19,7 +19,7 @@ from tests import live_driver as live
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
-CHAPTERS = ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"]
+CHAPTERS = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
 
 
 @pytest.fixture(scope="module")
@@ -54,8 +54,18 @@ def browser_page():
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter):
-    result = live.run_notebook(browser_page, site, chapter, timeout_s=600, slider=live.SLIDERS[chapter])
+    slider = live.SLIDERS.get(chapter)
+    result = live.run_notebook(browser_page, site, chapter, timeout_s=600, slider=slider)
     assert result["errors"] == [] and result["never_ran"] == [], result
-    assert result["slider"]["changed"], result["slider"]
-    assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
+    if slider:
+        assert result["slider"]["changed"], result["slider"]
+        assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
     assert browser_page.off_site == [], browser_page.off_site
+
+
+def test_every_chapter_with_a_widget_has_a_slider_to_drag():
+    import nbformat
+
+    with_widgets = {p.name for p in (ROOT / "book").glob("*.ipynb")
+                    if "widget-view" in "".join(str(c.get("outputs", "")) for c in nbformat.read(p, 4).cells)}
+    assert with_widgets == set(live.SLIDERS)

@@ -1,0 +1,64 @@
+"""How fast the live (JupyterLite) book is for a reader: a plain script, its output recorded in README.md.
+
+For each chapter given (default: mesh stiffness, time response, gaps), in a fresh headless-Chromium
+context (cold cache; only 127.0.0.1 reachable), from opening the chapter's live page:
+
+* time until the in-browser kernel is ready, until the widget's first figure (Run All), until all
+  cells have run;
+* time from releasing a slider to the widget's new figure;
+* bytes the reader downloads, and the site's size on disk.
+
+Targets (issue "Live wherever a reader opens it"): first widget figure <= 30 s, slider <= 1 s,
+download <= 80 MB. Usage::
+
+    .venv/bin/python benchmarks/bench_live.py [CHAPTER.ipynb ...]      # needs `make lite`
+"""
+
+from __future__ import annotations
+
+import platform
+import sys
+import time
+from pathlib import Path
+from urllib.parse import urlparse
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from tests import live_driver as live  # noqa: E402
+
+
+def main(chapters: list[str]) -> None:
+    from playwright.sync_api import sync_playwright
+
+    html = ROOT / "_build" / "html"
+    site_mb = sum(f.stat().st_size for f in (html / "lite").rglob("*") if f.is_file()) / 1e6
+    httpd = live.serve(html)
+    base = f"http://127.0.0.1:{httpd.server_address[1]}"
+    rows = []
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=live.CHROMIUM, args=live.CHROMIUM_ARGS)
+        for chapter in chapters:
+            context = browser.new_context(viewport={"width": 1400, "height": 1000})  # cold cache
+            off_site: list[str] = []
+            context.route("**/*", lambda r: (off_site.append(r.request.url), r.abort())
+                          if urlparse(r.request.url).hostname != "127.0.0.1" else r.continue_())
+            page = context.new_page()
+            r = live.run_notebook(page, base, chapter, timeout_s=900, slider=live.SLIDERS.get(chapter))
+            rows.append((chapter, r, len(off_site)))
+            context.close()
+        browser.close()
+    httpd.shutdown()
+    print(f"# live book, {time.strftime('%Y-%m-%d')}, {platform.machine()}, {platform.python_version()} "
+          f"(benchmark process); site on disk {site_mb:.0f} MB")
+    print("| chapter | kernel ready (s) | first widget figure (s) | all cells run (s) | slider -> new figure (s) "
+          "| downloaded (MB) | off-site requests |")
+    print("|---|---|---|---|---|---|---|")
+    for chapter, r, n_off in rows:
+        slider = r.get("slider", {}).get("t_new_figure_s", float("nan"))
+        print(f"| {chapter} | {r['t_kernel_idle_s']:.1f} | {r.get('t_first_widget_figure_s', float('nan')):.1f} | "
+              f"{r['t_run_all_done_s']:.1f} | {slider:.2f} | {r['bytes_served'] / 1e6:.1f} | {n_off} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"])
