@@ -177,18 +177,22 @@ class GearSystem:
     params : the parameters.
     geometry : derived geometry.
     segments_reduced, segments_full : per-segment state matrices for the reduced (11) and the full
-        (12) state (the latter built on first use). Reduced state z = (s, y_p, y_g, x_p, x_g, dphi_p, dphi_g, dy_p, dy_g, dx_p, dx_g),
+        (12) state, each built on first use (the modal analysis needs neither). Reduced state z = (s, y_p, y_g, x_p, x_g, dphi_p, dphi_g, dy_p, dy_g, dx_p, dx_g),
         full state z = (phi_p, phi_g, y_p, y_g, x_p, x_g, and their rates); phi = theta - omega t.
     """
 
     params: GearParameters
     geometry: Geometry
-    segments_reduced: tuple[SegmentMatrices, ...]
+
+    @cached_property
+    def segments_reduced(self) -> tuple[SegmentMatrices, ...]:
+        """Segment matrices of the reduced 11-state (the periodic solver's)."""
+        return tuple(_segment_matrices(self, s, True) for s in mesh_segments(self.params))
 
     @cached_property
     def segments_full(self) -> tuple[SegmentMatrices, ...]:
-        """Segment matrices of the full 12-state (built on first use: only time integration needs them)."""
-        return tuple(_segment_matrices(self, s.segment, False) for s in self.segments_reduced)
+        """Segment matrices of the full 12-state (only time integration needs them)."""
+        return tuple(_segment_matrices(self, s, False) for s in mesh_segments(self.params))
 
     @property
     def mesh_period(self) -> float:
@@ -283,9 +287,7 @@ def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> Segm
 @lru_cache(maxsize=64)
 def gear_system(p: GearParameters) -> GearSystem:
     """Build (once per parameter set) the numeric model used by every solver."""
-    shell = GearSystem(p, gear_geometry(p), ())
-    red = tuple(_segment_matrices(shell, s, True) for s in mesh_segments(p))
-    return GearSystem(p, shell.geometry, red)
+    return GearSystem(p, gear_geometry(p))
 
 
 def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
