@@ -203,17 +203,18 @@ def simulate(
     record = _Record.empty(t_samples.size, n_states)
     z, n_rhs, k = z0, 0, 0  # state, cost, next sample to fill
     edges = switching_times(p, t_samples[-1])
+    b_full, scale = sys_.forcing(reduced=False), sys_.state_scale(reduced=False)
     for t0, t1 in zip(edges[:-1], edges[1:]):
         if t1 - t0 <= 1e-12 * sys_.mesh_period:
             continue
         last = t1 == edges[-1]
         t_eval = t_samples[(t_samples >= t0) & ((t_samples <= t1) if last else (t_samples < t1))]
         z, nfev, k = _integrate_interval(sys_, (t0, t1), z, t_eval, record, k, method=method, rtol=rtol,
-                                         growth_limit=growth_limit)
+                                         growth_limit=growth_limit, b_full=b_full, scale=scale)
         n_rhs += nfev
     if k != t_samples.size:  # pragma: no cover - guards the sampling bookkeeping
         raise SimulationError(f"internal error: {k} of {t_samples.size} samples filled")
-    return _time_response(sys_, t_samples, record, method, rtol, n_rhs)
+    return _time_response(sys_, t_samples, record, b_full, method, rtol, n_rhs)
 
 
 def _check_settings(sys_: GearSystem, t_end: float, method: str, rtol: float, samples_per_period: int) -> None:
@@ -245,18 +246,19 @@ class _Record:
 
 def _integrate_interval(
     sys_: GearSystem, span: tuple[float, float], z: NDArray[np.float64], t_eval: NDArray[np.float64],
-    record: _Record, k: int, *, method: str, rtol: float, growth_limit: float,
+    record: _Record, k: int, *, method: str, rtol: float, growth_limit: float, b_full: NDArray[np.float64],
+    scale: NDArray[np.float64],
 ) -> tuple[NDArray[np.float64], int, int]:
     """solve_ivp over one smooth interval between switching instants; fills ``record`` from sample ``k``.
 
-    Returns the state at the interval's end, the number of right-hand-side calls and the next sample.
+    ``b_full`` is the constant forcing and ``scale`` the typical size of each state (for the absolute
+    tolerances and the growth check). Returns the state at the interval's end, the number of
+    right-hand-side calls and the next sample.
     """
     from scipy.integrate import solve_ivp
 
     t0, t1 = span
     matrix, mesh_row = _interval_model(sys_, 0.5 * (t0 + t1))
-    b_full = sys_.forcing(reduced=False)
-    scale = sys_.state_scale(reduced=False)
     m = t_eval.size
     t_out = t_eval if (m and t_eval[-1] == t1) else np.append(t_eval, t1)
     kwargs = {"jac": lambda t, y: matrix(t, y)[0]} if method in ("Radau", "BDF", "LSODA") else {}
@@ -277,9 +279,9 @@ def _integrate_interval(
     return z, sol.nfev, k + m
 
 
-def _time_response(sys_: GearSystem, t: NDArray[np.float64], record: _Record, method: str, rtol: float,
-                   n_rhs: int) -> TimeResponse:
-    rates = np.einsum("nij,nj->ni", record.matrices, record.states) + sys_.forcing(reduced=False)
+def _time_response(sys_: GearSystem, t: NDArray[np.float64], record: _Record, b_full: NDArray[np.float64],
+                   method: str, rtol: float, n_rhs: int) -> TimeResponse:
+    rates = np.einsum("nij,nj->ni", record.matrices, record.states) + b_full
     force = np.einsum("nj,nj->n", record.mesh_rows, record.states)
     n = sys_.n_positions(reduced=False)
     return TimeResponse(

@@ -228,8 +228,13 @@ class GearSystem:
         fns = _numeric_functions()
         return fns.n_reduced_positions if reduced else fns.n_positions
 
+    @cached_property
+    def _constants(self) -> tuple[float, ...]:
+        # Looked up by name once per system, not at every evaluation (time integration's hot path).
+        return parameter_values(self.params)
+
     def _evaluate(self, fn: Callable[..., NDArray[np.float64]], coefficients: MeshCoefficients) -> NDArray[np.float64]:
-        return np.asarray(fn(*parameter_values(self.params), *coefficients.arguments()), dtype=float)
+        return np.asarray(fn(*self._constants, *coefficients.arguments()), dtype=float)
 
     def state_matrix(self, coefficients: MeshCoefficients, reduced: bool = True) -> NDArray[np.float64]:
         fns = _numeric_functions()
