@@ -101,31 +101,11 @@ def _case_title(result: Result) -> str:
     return "without friction (μ₀ = 0)" if mu0 == 0.0 else f"with friction (μ₀ = {mu0:g})"
 
 
-def _steady_series(result: Result, dof: str, n_periods: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Times (s, from the start of a mesh cycle) and accelerations of ``n_periods`` steady periods."""
-    return result.steady_series(dof, n_periods)
-
-
-def _spectrum_lines(result: Result, dof: str, n_periods: int, orders: int) -> tuple[NDArray, NDArray]:
-    """(frequency Hz, amplitude) of a result's lines: FFT bins of a run, or exact harmonics."""
-    return result.spectrum_lines(dof, orders, n_periods=n_periods)
-
-
-def _harmonics(result: Result, dof: str, orders: int, n_periods: int) -> NDArray[np.float64]:
-    """Amplitudes at 1..orders x GMF: exact (steady state) or from the FFT of the steady window."""
-    return result.harmonic_amplitudes(dof, orders, n_periods=n_periods)
-
-
 def _paper_value(case: str, dof: str) -> dict | None:
     return PAPER[f"{case}_friction"].get(dof)
 
 
 # --- time domain ---------------------------------------------------------------------------------
-def _peak(result: Result, dof: str, n_periods: int) -> float:
-    """Peak |a| in the steady part: the orbit's (with the one-sided limits at the jumps) or the run's."""
-    return result.peak_of(dof, n_periods=n_periods)
-
-
 def _panel_grid(
     fig: Figure | None, n_rows: int, ncols: int, *, width: float, row_height: float, **share: Any
 ) -> tuple[Figure, NDArray[Any]]:
@@ -173,8 +153,8 @@ def time_response_figure(
         for col, res in enumerate(cases):
             case = _case(res)
             ax = axes[row, col]
-            t, a = _steady_series(res, dof, n_periods)
-            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=f"this model: peak {_peak(res, dof, n_periods):.0f}")
+            t, a = res.steady_series(dof, n_periods)
+            ax.plot(t * MS, a, color=COLORS[case], lw=1.2, label=f"this model: peak {res.peak_of(dof, n_periods=n_periods):.0f}")
             band = _paper_band(case, dof) if paper else None
             if band is not None:
                 value, bound = band
@@ -298,13 +278,13 @@ def spectrum_figure(
         case = _case(res)
         for row, dof in enumerate(dofs):
             ax = axes[row, col]
-            f, amp = _spectrum_lines(res, dof, n_periods, orders)
+            f, amp = res.spectrum_lines(dof, orders, n_periods=n_periods)
             keep = f <= f_max
             label = (f"FFT of the time integration, {n_periods} periods" if not res.exact
                      else "periodic solver, exact lines")
             ax.vlines(f[keep], 0.0, amp[keep], color=COLORS[case], lw=1.6, label=label)
             if exact is not None:
-                fe, ae = _spectrum_lines(exact[col], dof, n_periods, orders)
+                fe, ae = exact[col].spectrum_lines(dof, orders, n_periods=n_periods)
                 ke = fe <= f_max
                 ax.plot(fe[ke], ae[ke], "o", ms=5, mfc="none", mec="k", mew=0.9, label="periodic solver (exact)")
             ax.legend(loc="best", fontsize="small", framealpha=0.85)
@@ -348,7 +328,7 @@ def harmonic_bars_figure(
         bars = []
         for res in cases:
             case = _case(res)
-            bars.append((f"this model, {case}", _harmonics(res, dof, orders, n_periods),
+            bars.append((f"this model, {case}", res.harmonic_amplitudes(dof, orders, n_periods=n_periods),
                          {"color": COLORS[case]}))
         if paper:
             for case in ("without", "with"):

@@ -39,9 +39,6 @@ from .response import (
     _check_result,
     _dof_label,
     _paper_band,
-    _peak,
-    _spectrum_lines,
-    _steady_series,
 )
 
 __all__ = ["TimeResponseView", "SpectrumView"]
@@ -99,7 +96,7 @@ class TimeResponseView:
             summary = []
             for res, curve, (upper, lower) in zip(cases, curves, bands):
                 case = _case(res)
-                t, a = _steady_series(res, dof, self.n_periods)
+                t, a = res.steady_series(dof, self.n_periods)
                 curve.set_data(t * MS, a)
                 curve.set_color(COLORS[case])
                 band = _paper_band(case, dof) if self.paper else None
@@ -113,7 +110,7 @@ class TimeResponseView:
                     if ax is self.axes[0] and paper_handle is None:  # the legend sits in the first panel
                         paper_handle = upper
                     paper_text = f" (paper {'> ' if band[1] else ''}{band[0]:.0f})"
-                summary.append(f"{_peak(res, dof, self.n_periods):.0f}{paper_text} {case}")
+                summary.append(f"{res.peak_of(dof, n_periods=self.n_periods):.0f}{paper_text} {case}")
             # An explicit y turns off Matplotlib's automatic title placement (a tight-bbox pass per draw).
             ax.set_title(f"{_DOF_SHORT.get(dof, dof)} peak: " + ", ".join(summary) + " friction",
                          fontsize="medium", y=1.0)
@@ -163,7 +160,7 @@ class SpectrumView:
         for ax, dof, pair in zip(self.axes, self.dofs, self._lines):
             top = 0.0
             for col, (res, coll) in enumerate(zip(cases, pair)):
-                f, amp = _spectrum_lines(res, dof, 1, self.orders)
+                f, amp = res.spectrum_lines(dof, self.orders, n_periods=1)
                 f = f + (col - 0.5) * 0.12 * gmf
                 coll.set_segments([np.array([[fk, 0.0], [fk, ak]]) for fk, ak in zip(f, amp)])
                 coll.set_color(COLORS[_case(res)])
