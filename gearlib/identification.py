@@ -26,7 +26,7 @@ from .geometry import gear_geometry
 from .modal import modal_analysis
 from .paper import PAPER_FREQUENCIES_HZ
 from .parameters import GearParameters
-from .studies import StiffnessScan, bearing_stiffness_scan
+from .studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
 
 __all__ = [
     "BearingFit", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
@@ -267,17 +267,11 @@ def identification_study(
 ) -> IdentificationStudy:
     """Modes against k_by at ``p``'s k_bx (default 1e6-1e10 N/m, 121 values) and the highest mode
     over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side)."""
-    k_by = _stiffness_grid(k_by_values, np.logspace(6, 10, 121), "k_by_values")
-    grid = _stiffness_grid(k_grid, np.logspace(6, 10, 17), "k_grid")
+    k_by = np.sort(positive_stiffnesses(np.logspace(6, 10, 121) if k_by_values is None else k_by_values,
+                                        "k_by_values", at_least=2))
+    grid = np.sort(positive_stiffnesses(np.logspace(6, 10, 17) if k_grid is None else k_grid, "k_grid", at_least=2))
     line = bearing_stiffness_scan(p, np.full(k_by.size, p.k_bx), k_by)
     kx, ky = np.meshgrid(grid, grid)  # [i_by, i_bx]
     square = bearing_stiffness_scan(p, kx.ravel(), ky.ravel())
     top = square.frequencies_hz()[:, -1].reshape(kx.shape)
     return IdentificationStudy(p, highest_mode_bound_hz(p), line, grid, top)
-
-
-def _stiffness_grid(values: ArrayLike | None, default: NDArray[np.float64], name: str) -> NDArray[np.float64]:
-    v = default if values is None else np.asarray(values, dtype=float).ravel()
-    if v.size < 2 or not np.all(np.isfinite(v)) or np.any(v <= 0):
-        raise ValueError(f"{name} must hold at least two positive, finite stiffness values in N/m")
-    return np.sort(v)

@@ -37,6 +37,7 @@ __all__ = [
     "MeanSystemResponse",
     "mean_system_response",
     "StiffnessScan",
+    "positive_stiffnesses",
     "bearing_stiffness_scan",
     "DampingStudy",
     "damping_study",
@@ -197,7 +198,9 @@ class StiffnessScan:
         return out
 
 
-def _positive(values: ArrayLike, name: str, at_least: int = 1) -> NDArray[np.float64]:
+def positive_stiffnesses(values: ArrayLike, name: str, at_least: int = 1) -> NDArray[np.float64]:
+    """``values`` as a flat array of stiffnesses, N/m; ValueError naming ``name`` unless there are at
+    least ``at_least`` of them, all positive and finite."""
     v = np.asarray(values, dtype=float).ravel()
     if v.size < at_least or not np.all(np.isfinite(v)) or np.any(v <= 0):
         raise ValueError(f"{name} must hold at least {at_least} positive, finite stiffness values in N/m")
@@ -206,8 +209,8 @@ def _positive(values: ArrayLike, name: str, at_least: int = 1) -> NDArray[np.flo
 
 def bearing_stiffness_scan(p: GearParameters, k_bx: ArrayLike, k_by: ArrayLike | None = None) -> StiffnessScan:
     """One modal analysis per stiffness pair; ``k_by=None`` scans k_bx = k_by along ``k_bx``."""
-    kx = _positive(k_bx, "k_bx")
-    ky = kx if k_by is None else _positive(k_by, "k_by")
+    kx = positive_stiffnesses(k_bx, "k_bx")
+    ky = kx if k_by is None else positive_stiffnesses(k_by, "k_by")
     kx, ky = np.broadcast_arrays(kx, ky)
     analyses = tuple(modal_analysis(p.replace(k_bx=float(a), k_by=float(b))) for a, b in zip(kx, ky))
     return StiffnessScan(p, kx.copy(), ky.copy(), analyses)
