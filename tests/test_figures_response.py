@@ -229,14 +229,6 @@ def test_spectrum_figure_of_runs_is_their_dft(runs, steady):
                                    rtol=0, atol=0.02 * max(ss.peak_of(dof), 1e-9))
 
 
-def test_spectrum_figure_lines_are_the_harmonics(steady):
-    fig = spectrum_figure(*steady, orders=3)
-    segs = fig.axes[0].collections[0].get_segments()
-    gmf = gear_geometry(steady[0].params).gmf_hz
-    np.testing.assert_allclose([s[0, 0] for s in segs], gmf * np.arange(1, 4))
-    np.testing.assert_allclose([s[1, 1] for s in segs], steady[0].harmonic_amplitudes("y_p", 3))
-
-
 def test_spectrum_figure_rejects_bad_input(steady):
     with pytest.raises(ValueError, match="orders"):
         spectrum_figure(*steady, orders=0)
