@@ -55,7 +55,6 @@ class Counter:
 
 
 COUNTER = Counter()
-NOT_FOUND = []
 CURRENT = {"run": "-"}
 
 
@@ -88,11 +87,6 @@ class Handler(http.server.SimpleHTTPRequestHandler):
             outputfile.write(chunk)
             n += len(chunk)
         COUNTER.add(unquote(urlparse(self.path).path), 200, n)
-
-    def send_error(self, code, message=None, explain=None):
-        if code == 404:
-            NOT_FOUND.append(urlparse(self.path).path)
-        super().send_error(code, message, explain)
 
     def log_message(self, *args):
         pass
@@ -138,24 +132,6 @@ def wait_state(page, pred, timeout_s, what):
         if time.perf_counter() - t0 > timeout_s:
             raise TimeoutError(f"{what}: timed out after {timeout_s} s; last state {json.dumps(st)[:2000]}")
         time.sleep(0.25)
-
-
-def kernel_exec(page, code, timeout_s=300):
-    """Run `code` in the current notebook's kernel (not as a cell); return status and streams."""
-    return page.evaluate("""async ([code, ms]) => {
-      const kernel = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-      const out = {stdout: '', stderr: '', error: null};
-      const f = kernel.requestExecute({code, store_history: false});
-      f.onIOPub = (msg) => {
-        const t = msg.header.msg_type, c = msg.content;
-        if (t === 'stream') out[c.name] += c.text;
-        if (t === 'error') out.error = c.ename + ': ' + c.evalue;
-      };
-      const timer = new Promise((_, rej) => setTimeout(() => rej(new Error('timeout')), ms));
-      const reply = await Promise.race([f.done, timer]);
-      out.status = reply.content.status;
-      return out;
-    }""", [code, int(timeout_s * 1000)])
 
 
 def widget_img_src(page):
