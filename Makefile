@@ -17,7 +17,7 @@ STAMP := $(VENV)/.installed
 HTML := _build/html
 
 .PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
-        placeholders open lab notebooks bench scorecard clean book-student test-layout test-student
+        placeholders open lab notebooks bench scorecard clean derived book-student test-layout test-student
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -138,6 +138,11 @@ notebooks: $(STAMP)
 # A placeholder notebook for every chapter of _toc.yml that does not exist yet (never overwrites).
 placeholders: $(STAMP)
 	$(PY) scripts/placeholder_chapters.py
+
+# Regenerate gearlib/_derived.py, the numeric form of the SymPy derivation (gearlib.codegen), after a
+# change to gearlib/equations.py; tests/test_derived_cache.py fails until it is current.
+derived: $(STAMP)
+	$(PY) -m gearlib.codegen
 
 scorecard: $(STAMP)
 	$(PY) -m gearlib scorecard

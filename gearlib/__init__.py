@@ -1,7 +1,9 @@
 """gearlib: the 6-DOF spur-gear model of Hamad, Brethee & Ibrahim (2021), corrected and tested.
 
 The light modules (parameters, geometry, mesh, friction) import with NumPy only; the solvers import
-SciPy and run the SymPy derivation on first use, so ``import gearlib`` stays fast. The model core
+SciPy on first use and evaluate the SymPy derivation from its generated numeric form
+(:mod:`gearlib.codegen`, :mod:`gearlib._derived`), so ``import gearlib`` stays fast and SymPy is
+imported only by code that derives. The model core
 needs NumPy, SciPy and SymPy; ``gearlib.figures`` adds Matplotlib and ``gearlib.widgets`` ipywidgets
 (the extras ``gearlib[figures]`` and ``gearlib[widgets]``).
 
@@ -9,8 +11,8 @@ Layer map (:data:`LAYERS`, enforced by ``tests/test_layers.py``): a module impor
 layer's lower neighbours and from layers below it, never from a layer above.
 
 ====  ==========================================================  =====================================
- 0    ``paper``, ``involute``, ``equations``, ``spectra``,         the paper's numbers; formulas; the SymPy derivation; FFT;
-      ``indicators``                                               condition indicators of a signal
+ 0    ``paper``, ``involute``, ``equations``, ``codegen``,         the paper's numbers; formulas; the SymPy derivation and its
+      ``_derived``, ``spectra``, ``indicators``, ``parallel``      generated numeric form; FFT; condition indicators; executors
  1    ``parameters``                                               the one input of every solver
  2    ``geometry``                                                 derived geometry and kinematics
  3    ``mesh``, ``tooth_stiffness``                                contact positions, stiffness, damping; a tooth's stiffness
@@ -57,7 +59,7 @@ __version__ = "0.1.0"
 #: The layers of the package, lowest first (see the module docstring); within a layer, modules may
 #: import one another only as long as there is no cycle.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("paper", "involute", "equations", "spectra", "indicators"),
+    ("paper", "involute", "equations", "codegen", "_derived", "spectra", "indicators", "parallel"),
     ("parameters",),
     ("geometry",),
     ("mesh", "tooth_stiffness"),

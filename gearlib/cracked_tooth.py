@@ -31,6 +31,7 @@ Model choices (each stated in the book's chapter "A cracked tooth")
 from __future__ import annotations
 
 import math
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -40,6 +41,7 @@ from numpy.typing import ArrayLike, NDArray
 from .friction import friction_factors
 from .indicators import ConditionIndicators
 from .mesh import N_PAIRS, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, period_average
+from .parallel import map_points
 from .parameters import GearParameters
 from .revolution import PeriodClass, RevolutionMesh, RevolutionSteadyState, revolution_steady_states
 from .system import MeshCoefficients
@@ -54,23 +56,29 @@ __all__ = [
 INDICATOR_NAMES = ("rms", "peak", "crest_factor", "kurtosis", "fm4", "sideband_index")
 
 
-def _coefficient_function(p: GearParameters, tooth: ToothProperties, scale: float, crack: Crack | None,
-                          cracked_pair: int | None):
+@dataclass(frozen=True)
+class _PeriodCoefficients:
     """The coefficients of a mesh period as functions of its local time; ``cracked_pair`` (0 or 1)
-    names the pair that carries the cracked pinion tooth in that period, if any."""
-    cracked = None if cracked_pair is None else (np.arange(N_PAIRS) == cracked_pair)[:, None]
+    names the pair that carries the cracked pinion tooth in that period, if any. (A frozen dataclass,
+    not a closure, so that results holding it can be sent to another process.)"""
 
-    def coefficients(tau: NDArray[np.float64]) -> MeshCoefficients:
+    p: GearParameters
+    tooth: ToothProperties
+    scale: float
+    crack: Crack | None
+    cracked_pair: int | None
+
+    def __call__(self, tau: NDArray[np.float64]) -> MeshCoefficients:
+        p = self.p
+        cracked = None if self.cracked_pair is None else (np.arange(N_PAIRS) == self.cracked_pair)[:, None]
         tau = np.atleast_1d(np.asarray(tau, dtype=float))
-        k, in_contact = pair_stiffnesses(tau, p, tooth, crack, cracked)
-        k = scale * k
+        k, in_contact = pair_stiffnesses(tau, p, self.tooth, self.crack, cracked)
+        k = self.scale * k
         k_mesh = k.sum(axis=0)
         shares = np.where(in_contact, k / k_mesh, 0.0)  # parallel springs: N_i / N = k_i / K_m
         ff = friction_factors(tau, p, shares=shares)
         return MeshCoefficients(K_m=k_mesh, C_m=mesh_damping_coefficient(k_mesh, p), mu=ff.mu, a_p=ff.arm_p,
                                 a_g=ff.arm_g)
-
-    return coefficients
 
 
 def _breakpoints(p: GearParameters) -> tuple[float, ...]:
@@ -83,7 +91,7 @@ def _healthy(p: GearParameters, tooth: ToothProperties, scale_to_paper: bool) ->
     # the healthy potential-energy mesh's time average, Gauss-Legendre on each smooth segment
     mean_pe = period_average(lambda t: pe_mesh_stiffness(t, p, tooth), p, gauss_points=16)
     scale = mean_mesh_stiffness(p) / mean_pe if scale_to_paper else 1.0
-    return PeriodClass(_coefficient_function(p, tooth, scale, None, None), _breakpoints(p), name="healthy"), scale
+    return PeriodClass(_PeriodCoefficients(p, tooth, scale, None, None), _breakpoints(p), name="healthy"), scale
 
 
 @dataclass(frozen=True)
@@ -114,6 +122,15 @@ class CrackedMesh:
         return self.stiffness_scale * pair_stiffness(rho_p, self.mesh.params, self.tooth, crack)
 
 
+def _checked_crack(p: GearParameters, depth: float, angle_deg: float, tooth: ToothProperties) -> Crack:
+    crack = Crack(depth=float(depth), angle_deg=float(angle_deg))
+    limit = max_crack_depth(p, tooth, angle_deg)
+    if crack.depth > limit:
+        raise ValueError(f"depth={depth!r} m is out of range: the crack model holds for 0 <= depth <= "
+                         f"{limit:.4g} m (crack tip at the tooth's centre line, angle {angle_deg:g} deg)")
+    return crack
+
+
 def cracked_mesh(
     p: GearParameters, depth: float = 0.0, *, angle_deg: float = 45.0, tooth: ToothProperties | None = None,
     scale_to_paper: bool = True,
@@ -124,16 +141,12 @@ def cracked_mesh(
     crack model's limit) or a bad angle (from :class:`~gearlib.tooth_stiffness.Crack`).
     """
     tooth = ToothProperties() if tooth is None else tooth
-    crack = Crack(depth=float(depth), angle_deg=float(angle_deg))
-    limit = max_crack_depth(p, tooth, angle_deg)
-    if crack.depth > limit:
-        raise ValueError(f"depth={depth!r} m is out of range: the crack model holds for 0 <= depth <= "
-                         f"{limit:.4g} m (crack tip at the tooth's centre line, angle {angle_deg:g} deg)")
+    crack = _checked_crack(p, depth, angle_deg, tooth)
     healthy, scale = _healthy(p, tooth, scale_to_paper)
     if crack.depth == 0.0:
         return CrackedMesh(RevolutionMesh(p, (0,) * p.z_p, (healthy,)), crack, tooth, scale)
     # Period 0: the cracked tooth entered last (pair 0); period 1: it is the leading pair (pair 1).
-    classes = tuple(PeriodClass(_coefficient_function(p, tooth, scale, crack, i), _breakpoints(p),
+    classes = tuple(PeriodClass(_PeriodCoefficients(p, tooth, scale, crack, i), _breakpoints(p),
                                 name=f"cracked tooth as pair {i}, q = {crack.depth:.4g} m") for i in range(N_PAIRS))
     return CrackedMesh(RevolutionMesh(p, (1, 2) + (0,) * (p.z_p - 2), (healthy,) + classes), crack, tooth, scale)
 
@@ -174,15 +187,24 @@ class CrackSweep:
         return v / v[:, :1]
 
 
+def _crack_row(q: GearParameters, depths: list[float], angle_deg: float, tooth: ToothProperties | None,
+               scale_to_paper: bool) -> tuple[RevolutionSteadyState, ...]:
+    meshes = [cracked_mesh(q, x, angle_deg=angle_deg, tooth=tooth, scale_to_paper=scale_to_paper).mesh for x in depths]
+    return revolution_steady_states(meshes)
+
+
 def crack_depth_sweep(
     p: GearParameters, depths: ArrayLike, mu0: ArrayLike | None = None, *, dof: str = "y_p",
     angle_deg: float = 45.0, tooth: ToothProperties | None = None, scale_to_paper: bool = True,
+    executor: Executor | None = None,
 ) -> CrackSweep:
     """Steady states over one revolution and their condition indicators for each crack depth (m) and
     each friction coefficient (default: without friction and with ``p.mu0``).
 
-    The healthy periods' propagators are computed once per friction coefficient and shared by all
-    depths (:func:`gearlib.revolution.revolution_steady_states`).
+    Serially, the healthy periods' propagators are computed once per friction coefficient and shared
+    by all depths (:func:`gearlib.revolution.revolution_steady_states`). With an ``executor``
+    (:mod:`gearlib.parallel`) every (mu0, depth) point is one task that computes its own; the
+    result is the same.
     """
     d = np.asarray(depths, dtype=float).ravel()
     if d.size == 0 or not np.all(np.isfinite(d)):
@@ -190,15 +212,20 @@ def crack_depth_sweep(
     mus = np.asarray((0.0, p.mu0) if mu0 is None else mu0, dtype=float).ravel()
     if mus.size == 0 or np.any(~np.isfinite(mus)) or np.any(mus < 0):
         raise ValueError(f"mu0={mu0!r} is invalid: non-negative friction coefficients")
-    indicators, states = [], []
-    for mu in mus:
-        q = p.replace(mu0=float(mu))
-        meshes = [cracked_mesh(q, float(x), angle_deg=angle_deg, tooth=tooth, scale_to_paper=scale_to_paper).mesh
-                  for x in d]
-        row = revolution_steady_states(meshes)
-        states.append(row)
-        indicators.append(tuple(s.indicators(dof) for s in row))
-    return CrackSweep(p, dof, d, mus, tuple(indicators), tuple(states))
+    for x in d:  # a depth out of range fails here, before any task starts
+        _checked_crack(p, float(x), angle_deg, ToothProperties() if tooth is None else tooth)
+    rows_of = [p.replace(mu0=float(mu)) for mu in mus]
+    if executor is None:
+        tasks = [(q, d.tolist()) for q in rows_of]
+    else:
+        tasks = [(q, [float(x)]) for q in rows_of for x in d]
+    n = len(tasks)
+    solved = map_points(_crack_row, [t[0] for t in tasks], [t[1] for t in tasks], [angle_deg] * n, [tooth] * n,
+                        [scale_to_paper] * n, executor=executor)
+    flat = [s for row in solved for s in row]
+    states = tuple(tuple(flat[i * d.size:(i + 1) * d.size]) for i in range(mus.size))
+    indicators = tuple(tuple(s.indicators(dof) for s in row) for row in states)
+    return CrackSweep(p, dof, d, mus, indicators, states)
 
 
 def crack_indicators(p: GearParameters, depth: float, *, dof: str = "y_p", angle_deg: float = 45.0,

@@ -16,6 +16,7 @@ The paper reports a 1st mode at 921.5 Hz and a "fifth mode" at 1255 Hz. Two read
 from __future__ import annotations
 
 import math
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Callable
 
@@ -29,7 +30,7 @@ from .parameters import GearParameters
 from .studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
 
 __all__ = [
-    "BearingFit", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
+    "BearingFit", "DEFAULT_FIT_MODES", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
     "eigenvalue_list_hz", "IdentificationStudy", "identification_study",
 ]
 
@@ -54,6 +55,10 @@ def eigenvalue_list_hz(p: GearParameters) -> NDArray[np.float64]:
     return np.sort(np.asarray(f))
 
 
+#: The modes the default bearing stiffness is identified from: the paper's 1st mode (921.5 Hz) and its
+#: "fifth mode" (1255 Hz) read as the 5th state-space eigenvalue, i.e. the 3rd mode. That the fit of
+#: these gives the defaults ``GearParameters().k_bx, k_by`` (to two digits) is checked by the tests.
+DEFAULT_FIT_MODES: tuple[int, int] = (1, 3)
 #: An identification fit whose objective lies within this fraction of its least value is as good as
 #: the least one: the stiffness ranges of :class:`BearingFit` span that valley.
 VALLEY_TOLERANCE = 0.01
@@ -94,7 +99,7 @@ class BearingFit:
 def fit_bearing_stiffness(
     p: GearParameters,
     targets_hz: tuple[float, float] = PAPER_FREQUENCIES_HZ,
-    mode_numbers: tuple[int, int] = (1, 3),
+    mode_numbers: tuple[int, int] = DEFAULT_FIT_MODES,
     *,
     equal: bool = False,
     bounds: tuple[float, float] = (1e6, 1e11),
@@ -263,15 +268,18 @@ class IdentificationStudy:
 
 
 def identification_study(
-    p: GearParameters, k_by_values: ArrayLike | None = None, k_grid: ArrayLike | None = None
+    p: GearParameters, k_by_values: ArrayLike | None = None, k_grid: ArrayLike | None = None, *,
+    executor: Executor | None = None,
 ) -> IdentificationStudy:
     """Modes against k_by at ``p``'s k_bx (default 1e6-1e10 N/m, 121 values) and the highest mode
-    over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side)."""
+    over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side).
+
+    ``executor``: see :mod:`gearlib.parallel` (serial by default)."""
     k_by = np.sort(positive_stiffnesses(np.logspace(6, 10, 121) if k_by_values is None else k_by_values,
                                         "k_by_values", at_least=2))
     grid = np.sort(positive_stiffnesses(np.logspace(6, 10, 17) if k_grid is None else k_grid, "k_grid", at_least=2))
-    line = bearing_stiffness_scan(p, np.full(k_by.size, p.k_bx), k_by)
+    line = bearing_stiffness_scan(p, np.full(k_by.size, p.k_bx), k_by, executor=executor)
     kx, ky = np.meshgrid(grid, grid)  # [i_by, i_bx]
-    square = bearing_stiffness_scan(p, kx.ravel(), ky.ravel())
+    square = bearing_stiffness_scan(p, kx.ravel(), ky.ravel(), executor=executor)
     top = square.frequencies_hz()[:, -1].reshape(kx.shape)
     return IdentificationStudy(p, highest_mode_bound_hz(p), line, grid, top)

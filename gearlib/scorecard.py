@@ -16,7 +16,7 @@ import numpy as np
 
 from .equations import DOF_NAMES, REDUCED_POSITION_NAMES
 from .geometry import gear_geometry
-from .identification import eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
+from .identification import DEFAULT_FIT_MODES, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
 from .modal import modal_analysis
 from .paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
 from .parameters import GearParameters
@@ -118,15 +118,27 @@ def _bearing_fit(p: GearParameters) -> tuple[float, float, tuple[int, int]]:
     return fit.k_bx, fit.k_by, fit.mode_numbers
 
 
+#: Fields the fit cannot see: the bearing stiffness it solves for, and friction, which the mean
+#: (modal) system leaves out by definition (:meth:`gearlib.system.GearSystem.mean_coefficients`).
+_NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load_sharing",
+                   "friction_sign_width", "sliding_velocity_source")
+
+
 def fitted_modes(p: GearParameters) -> tuple[int, ...]:
     """Mode numbers (1-based, by frequency) that ``p``'s bearing stiffness was identified from.
 
     Those of :func:`gearlib.identification.fit_bearing_stiffness` (the paper's two frequencies) when
     ``p.k_bx`` and ``p.k_by`` are that fit to two significant digits (as the defaults are); none
-    when the bearing stiffness was set otherwise.
+    when the bearing stiffness was set otherwise. For the defaults' base that the fit gives the
+    defaults is a fact checked once by the tests (``DEFAULT_FIT_MODES``), not refitted on every call;
+    any other base is fitted here.
     """
-    base = p.replace(k_bx=GearParameters.k_bx, k_by=GearParameters.k_by)  # the fit does not use them
-    k_bx, k_by, modes = _bearing_fit(base)
+    defaults = GearParameters()
+    base = p.replace(**{name: getattr(defaults, name) for name in _NOT_IN_THE_FIT})
+    if base == defaults:
+        k_bx, k_by, modes = defaults.k_bx, defaults.k_by, DEFAULT_FIT_MODES
+    else:
+        k_bx, k_by, modes = _bearing_fit(base)
     same = all(abs(float(f"{k:.2g}") / v - 1.0) < 1e-12 for k, v in ((k_bx, p.k_bx), (k_by, p.k_by)))
     return modes if same else ()
 

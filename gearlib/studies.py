@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -26,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .modal import FrequencyResponse, ModalAnalysis, frequency_response, modal_analysis
+from .parallel import map_points
 from .parameters import GearParameters
 from .periodic import ParametricInstabilityError, periodic_steady_state
 
@@ -207,12 +209,19 @@ def positive_stiffnesses(values: ArrayLike, name: str, at_least: int = 1) -> NDA
     return v
 
 
-def bearing_stiffness_scan(p: GearParameters, k_bx: ArrayLike, k_by: ArrayLike | None = None) -> StiffnessScan:
-    """One modal analysis per stiffness pair; ``k_by=None`` scans k_bx = k_by along ``k_bx``."""
+def _modal_at(p: GearParameters, k_bx: float, k_by: float) -> ModalAnalysis:
+    return modal_analysis(p.replace(k_bx=k_bx, k_by=k_by))
+
+
+def bearing_stiffness_scan(p: GearParameters, k_bx: ArrayLike, k_by: ArrayLike | None = None, *,
+                           executor: Executor | None = None) -> StiffnessScan:
+    """One modal analysis per stiffness pair; ``k_by=None`` scans k_bx = k_by along ``k_bx``.
+
+    ``executor``: see :mod:`gearlib.parallel` (serial by default)."""
     kx = positive_stiffnesses(k_bx, "k_bx")
     ky = kx if k_by is None else positive_stiffnesses(k_by, "k_by")
     kx, ky = np.broadcast_arrays(kx, ky)
-    analyses = tuple(modal_analysis(p.replace(k_bx=float(a), k_by=float(b))) for a, b in zip(kx, ky))
+    analyses = tuple(map_points(_modal_at, [p] * kx.size, kx.tolist(), ky.tolist(), executor=executor))
     return StiffnessScan(p, kx.copy(), ky.copy(), analyses)
 
 
@@ -257,22 +266,27 @@ class DampingStudy:
         return arr[:, 0], arr[:, 1]
 
 
+def _comparison_or_none(q: GearParameters) -> FrictionComparison | None:
+    try:
+        return friction_comparison(q)
+    except ParametricInstabilityError:
+        return None
+
+
 def damping_study(
-    p: GearParameters, zetas: ArrayLike | None = None, forms: Sequence[str] = DAMPING_FORMS
+    p: GearParameters, zetas: ArrayLike | None = None, forms: Sequence[str] = DAMPING_FORMS, *,
+    executor: Executor | None = None,
 ) -> DampingStudy:
-    """:func:`friction_comparison` at each mesh damping ratio (default 0.02-0.2) and damping form."""
+    """:func:`friction_comparison` at each mesh damping ratio (default 0.02-0.2) and damping form.
+
+    ``executor``: see :mod:`gearlib.parallel` (serial by default)."""
     z = np.linspace(0.02, 0.2, 10) if zetas is None else np.asarray(zetas, dtype=float).ravel()
     if z.size < 1 or not np.all(np.isfinite(z)) or np.any(z <= 0):
         raise ValueError("zetas must hold positive, finite damping ratios")
     forms = tuple(forms)
     if not forms or any(f not in DAMPING_FORMS for f in forms):
         raise ValueError(f"forms={forms!r} is invalid: valid values are {', '.join(DAMPING_FORMS)}")
-
-    def solve(q: GearParameters) -> FrictionComparison | None:
-        try:
-            return friction_comparison(q)
-        except ParametricInstabilityError:
-            return None
-
-    comparisons = {f: tuple(solve(p.replace(zeta_mesh=float(v), damping_form=f)) for v in z) for f in forms}
+    cases = [p.replace(zeta_mesh=float(v), damping_form=f) for f in forms for v in z]
+    solved = map_points(_comparison_or_none, cases, executor=executor)
+    comparisons = {f: tuple(solved[i * z.size:(i + 1) * z.size]) for i, f in enumerate(forms)}
     return DampingStudy(p, z, forms, comparisons)

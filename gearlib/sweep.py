@@ -6,6 +6,7 @@ milliseconds instead of a long time integration through the transient.
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass
 
 import numpy as np
@@ -13,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .equations import DOF_NAMES
 from .modal import modal_analysis
+from .parallel import map_points
 from .parameters import GearParameters
 from .periodic import floquet_multipliers, is_stable, periodic_steady_state
 
@@ -52,22 +54,30 @@ def _validated_speeds(speeds_rpm: ArrayLike) -> NDArray[np.float64]:
     return s
 
 
+def _speed_point(p: GearParameters, n_p_rpm: float, orders: int,
+                 dofs: tuple[str, ...]) -> tuple[dict[str, NDArray[np.float64]], float]:
+    ss = periodic_steady_state(p.replace(n_p_rpm=n_p_rpm), samples_per_period=4, n_harmonics=orders,
+                               check_stability=False)
+    return {d: ss.harmonic_amplitudes(d, orders) for d in dofs}, ss.spectral_radius
+
+
 def speed_sweep(
-    p: GearParameters, speeds_rpm: ArrayLike, *, orders: int = 3, dofs: tuple[str, ...] = ("y_p", "x_p")
+    p: GearParameters, speeds_rpm: ArrayLike, *, orders: int = 3, dofs: tuple[str, ...] = ("y_p", "x_p"),
+    executor: Executor | None = None,
 ) -> SpeedSweep:
-    """Steady-state harmonic amplitudes at ``orders`` multiples of GMF for each pinion speed."""
+    """Steady-state harmonic amplitudes at ``orders`` multiples of GMF for each pinion speed.
+
+    ``executor``: any :class:`concurrent.futures.Executor` to run the speeds on (see
+    :mod:`gearlib.parallel`); serial by default, the same result either way.
+    """
     speeds = _validated_speeds(speeds_rpm)
     for d in dofs:
         if d not in DOF_NAMES:
             raise ValueError(f"dofs: {d!r} is not one of {', '.join(DOF_NAMES)}")
-    amps = {d: np.empty((speeds.size, orders)) for d in dofs}
-    rho = np.empty(speeds.size)
-    for i, n in enumerate(speeds):
-        ss = periodic_steady_state(p.replace(n_p_rpm=float(n)), samples_per_period=4, n_harmonics=orders,
-                                   check_stability=False)
-        for d in dofs:
-            amps[d][i] = ss.harmonic_amplitudes(d, orders)
-        rho[i] = ss.spectral_radius
+    n = speeds.size
+    points = map_points(_speed_point, [p] * n, speeds.tolist(), [orders] * n, [tuple(dofs)] * n, executor=executor)
+    amps = {d: np.array([a[d] for a, _ in points]).reshape(n, orders) for d in dofs}
+    rho = np.array([r for _, r in points], dtype=float)
     return SpeedSweep(
         params=p,
         speeds_rpm=speeds,
@@ -109,8 +119,15 @@ class StabilityMap:
         return ~is_stable(self.spectral_radius)
 
 
-def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: ArrayLike) -> StabilityMap:
+def _stability_row(base: GearParameters, speeds_rpm: list[float]) -> list[float]:
+    return [float(abs(floquet_multipliers(base.replace(n_p_rpm=n))[0])) for n in speeds_rpm]
+
+
+def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: ArrayLike, *,
+                  executor: Executor | None = None) -> StabilityMap:
     """Spectral radius of the monodromy matrix over (``name`` value, speed).
+
+    ``executor`` runs one row (one ``name`` value) per task (:mod:`gearlib.parallel`).
 
     Raises
     ------
@@ -121,9 +138,7 @@ def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: A
     vals = np.atleast_1d(np.asarray(values, dtype=float))
     if name not in p.as_dict():
         raise ValueError(f"name={name!r} is not a parameter of GearParameters")
-    rho = np.empty((vals.size, speeds.size))
-    for i, v in enumerate(vals):
-        base = p.replace(**{name: float(v)})
-        for j, n in enumerate(speeds):
-            rho[i, j] = abs(floquet_multipliers(base.replace(n_p_rpm=float(n)))[0])
+    bases = [p.replace(**{name: float(v)}) for v in vals]  # validated here, before any task starts
+    rows = map_points(_stability_row, bases, [speeds.tolist()] * len(bases), executor=executor)
+    rho = np.array(rows, dtype=float).reshape(vals.size, speeds.size)
     return StabilityMap(p, speeds, name, vals, rho)

@@ -123,30 +123,17 @@ class _NumericFunctions:
 
 @lru_cache(maxsize=1)
 def _numeric_functions() -> _NumericFunctions:
-    import sympy as sp
+    # The derivation's numeric form, generated once and loaded from source (gearlib.codegen): no
+    # SymPy at run time unless the derivation changed since the shipped module was generated.
+    from .codegen import TARGETS, numeric_model
 
-    from .equations import derive_equations
-
-    sm = derive_equations()
-    args = list(sm.parameters) + list(sm.coefficients)
-
-    def fn(expr: object) -> Callable[..., NDArray[np.float64]]:
-        return sp.lambdify(args, expr, modules="numpy", cse=True)
-
+    derived = numeric_model()
     return _NumericFunctions(
-        parameter_names=tuple(s.name for s in sm.parameters),
-        coefficient_names=tuple(s.name for s in sm.coefficients),
-        n_reduced_positions=sm.P.shape[0],
-        n_positions=len(sm.coordinates),
-        A_reduced=fn(sm.A_reduced),
-        b_reduced=fn(sm.b_reduced),
-        A_full=fn(sm.A_full),
-        b_full=fn(sm.b_full),
-        mesh_row_reduced=fn(sm.mesh_force_row_reduced),
-        mesh_row_full=fn(sm.mesh_force_row_full),
-        excitation_reduced=fn(sm.excitation_reduced),
-        mass_matrix=fn(sm.M),
-        friction_power_factor=fn(sm.friction_power_factor),
+        parameter_names=tuple(derived.PARAMETER_NAMES),
+        coefficient_names=tuple(derived.COEFFICIENT_NAMES),
+        n_reduced_positions=int(derived.N_REDUCED_POSITIONS),
+        n_positions=int(derived.N_POSITIONS),
+        **{name: getattr(derived, name) for name in TARGETS},
     )
 
 

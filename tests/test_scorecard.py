@@ -4,6 +4,7 @@ import pytest
 from gearlib import GearParameters
 from gearlib.friction import friction_factors
 from gearlib.geometry import gear_geometry
+from gearlib.modal import modal_analysis
 from gearlib.periodic import periodic_steady_state
 from gearlib.scorecard import (
     BASES, FIGURE_VERDICTS, FIGURES, PAPER, figure_verdicts, fitted_modes, score_rows, structurally_zero_dofs, verdict,
@@ -159,3 +160,24 @@ def test_no_linear_variant_reproduces_the_paper():
     assert PAPER["with_friction"]["y_p"]["harmonics"][2] / PAPER["without_friction"]["y_p"]["harmonics"][2] > 10
     with pytest.raises(ValueError, match="unknown variant"):
         friction_variant_study(names=("nope",))
+
+
+def test_the_stored_fit_fact_is_the_fit():
+    """fitted_modes takes "the defaults are the fit of DEFAULT_FIT_MODES" as a fact instead of
+    refitting on every call; the real fit must give exactly that."""
+    from gearlib.identification import DEFAULT_FIT_MODES
+    from gearlib.scorecard import _NOT_IN_THE_FIT, _bearing_fit
+
+    d = GearParameters()
+    k_bx, k_by, modes = _bearing_fit(d)
+    assert modes == DEFAULT_FIT_MODES == (1, 3)
+    assert (float(f"{k_bx:.2g}"), float(f"{k_by:.2g}")) == (d.k_bx, d.k_by)
+    # The fields the shortcut ignores do not change the mean system the fit works on.
+    changed = d.replace(mu0=0.3, friction_torque_sign="as-printed", friction_load_sharing="full-load",
+                        friction_sign_width=0.01, sliding_velocity_source="actual")
+    assert set(_NOT_IN_THE_FIT) - {"k_bx", "k_by"} <= {
+        n for n in d.as_dict() if getattr(changed, n) != getattr(d, n)}
+    np.testing.assert_array_equal(modal_analysis(changed).frequencies_hz(), modal_analysis(d).frequencies_hz())
+    assert fitted_modes(changed) == (1, 3)
+    # A base the fit does see is refitted: the defaults' stiffness is not the fit of a lighter pinion.
+    assert fitted_modes(d.replace(m_p=0.7)) == ()
