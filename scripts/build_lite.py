@@ -14,7 +14,8 @@ What is shipped, and from where (nothing is fetched at run time; PyPI fallback i
   builds (PyPI has no emscripten wheels);
 * pure-Python wheels from PyPI, pinned by sha256: sympy 1.13.3 and mpmath 1.3.0 (their lock entries
   rewritten to PyPI's hashes), comm 0.2.2 and ipywidgets 8.1.7 (added);
-* a gearlib wheel built from this checkout, in the lock so that ``import gearlib`` loads it like numpy;
+* a gearlib wheel built from this checkout, in the lock so that ``import gearlib`` loads it like numpy
+  (with numpy, scipy, matplotlib and ipywidgets, not sympy: only a chapter that imports sympy loads it);
 * the chapters as views (``scripts/chapter_views.py``): prose rendered, glue bookkeeping removed.
 
 Only the dependency closure of what the chapters import is shipped (about 60 MB of packages). Any
@@ -299,8 +300,10 @@ def main(argv: list[str] | None = None) -> int:
         lock = build_pyodide_dist(pyodide_dir)
         wheels = Path(tmp) / "wheels"
         wheels.mkdir()
+        # No sympy: gearlib evaluates the derivation from its generated module (gearlib._derived);
+        # the one chapter that derives imports sympy itself, and the kernel loads it from that import.
         add_local_wheel(lock, pyodide_dir, build_gearlib_wheel(wheels), "gearlib", ["gearlib"],
-                        ["numpy", "scipy", "sympy", "matplotlib", "ipywidgets"])
+                        ["numpy", "scipy", "matplotlib", "ipywidgets"])
         (pyodide_dir / "pyodide-lock.json").write_text(json.dumps(lock, indent=1, sort_keys=True) + "\n")
         write_lite_dir(lite, Path(tmp) / "contents", views)
         if args.site.exists():

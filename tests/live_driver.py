@@ -191,6 +191,7 @@ def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="note
         res["slider"] = move_slider(page, slider, shots)
     by_file = sorted(COUNTER.by_file().items(), key=lambda kv: -kv[1])
     res["largest_transfers"] = [(p, round(n / 1e6, 2)) for p, n in by_file[:15]]
+    res["files"] = sorted(p for p, _ in by_file)
     return res
 
 

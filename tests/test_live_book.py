@@ -20,6 +20,8 @@ from tests import live_driver as live
 ROOT = Path(__file__).resolve().parents[1]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
 CHAPTERS = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
+#: Chapters that run the SymPy derivation in front of the reader (and so import sympy themselves).
+DERIVING_CHAPTERS = {"equations.ipynb"}
 
 
 @pytest.fixture(scope="module")
@@ -61,6 +63,9 @@ def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter)
         assert result["slider"]["changed"], result["slider"]
         assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
     assert browser_page.off_site == [], browser_page.off_site
+    # Only the chapter that derives loads SymPy: gearlib runs on its generated numeric model.
+    loaded_sympy = [f for f in result["files"] if Path(f).name.startswith(("sympy-", "mpmath-"))]
+    assert bool(loaded_sympy) == (chapter in DERIVING_CHAPTERS), (chapter, loaded_sympy)
 
 
 def test_every_chapter_with_a_widget_has_a_slider_to_drag():

@@ -86,3 +86,33 @@ def test_a_quantity_quoted_in_several_chapters_has_one_value():
     differ = {n: v for n, v in shared.items() if not all(math.isclose(x, v[0][1], rel_tol=1e-5, abs_tol=1e-12)
                                                          for _, x in v)}
     assert not differ, differ
+
+
+def _glued_images(path):
+    import base64
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        for out in cell.get("outputs", []):
+            png = out.get("data", {}).get("application/papermill.record/image/png")
+            if png:
+                pixels = np.asarray(Image.open(io.BytesIO(base64.b64decode(png))).convert("RGB"))
+                yield out["metadata"]["scrapbook"]["name"], pixels
+
+
+#: Two renderings of one Matplotlib figure differ in a few anti-aliased pixels (0.06 % seen); two
+#: different plots differ in far more than this fraction of their pixels.
+SAME_IMAGE_FRACTION = 0.01
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_no_two_glued_figures_of_a_chapter_are_the_same_image(path):
+    """A figure glued under two names (a reused ``fig``) shows one plot under two captions."""
+    images = list(_glued_images(path))
+    same = [(a, b) for i, (a, x) in enumerate(images) for b, y in images[i + 1:]
+            if x.shape == y.shape and (x != y).any(axis=-1).mean() < SAME_IMAGE_FRACTION]
+    assert same == []
