@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import ClassVar
 
 import numpy as np
@@ -113,6 +114,17 @@ class SteadyState:
         return k * gmf, self.harmonic_amplitudes(dof, int(k[-1]))
 
 
+@lru_cache(maxsize=64)
+def _decoupled_blocks(pattern: bytes, n: int) -> tuple[NDArray[np.intp], ...]:
+    """Index sets of the decoupled blocks of an n x n matrix, from its packed non-zero pattern (the
+    pattern is structural, the same for every parameter set: found once, not at every solve)."""
+    from scipy.sparse.csgraph import connected_components
+
+    nonzero = np.unpackbits(np.frombuffer(pattern, dtype=np.uint8), count=n * n).reshape(n, n).astype(bool)
+    _, labels = connected_components(nonzero | nonzero.T, directed=False)
+    return tuple(np.flatnonzero(labels == label) for label in np.unique(labels))
+
+
 def _hop_propagators(
     A_start: NDArray[np.float64], A_rate: NDArray[np.float64], b: NDArray[np.float64],
     t_start: float, pts: NDArray[np.float64],
@@ -129,17 +141,14 @@ def _hop_propagators(
     if not A_rate.any():
         # Decoupled blocks (e.g. the x motion without friction) are propagated separately, so that a
         # motion that is not excited stays exactly zero.
-        from scipy.sparse.csgraph import connected_components
-
-        _, labels = connected_components((A_start != 0) | (A_start.T != 0), directed=False)
-        for label in np.unique(labels):
-            idx = np.flatnonzero(labels == label)
+        for idx in _decoupled_blocks(np.packbits(A_start != 0).tobytes(), n):
             lam, V = np.linalg.eig(A_start[np.ix_(idx, idx)])
             Vinv = np.linalg.inv(V)
             e = np.exp(h[:, None] * lam[None, :])
             phi = (e - 1.0) / lam[None, :]  # lam != 0: no zero root in the reduced state when k_fb > 0
-            out[:, idx[:, None], idx[None, :]] = np.real(np.einsum("ij,hj,jk->hik", V, e, Vinv))
-            out[:, idx, n] = np.real(np.einsum("ij,hj,j->hi", V, phi, Vinv @ b[idx]))
+            # V diag(e_h) V^-1 for every hop h, as one stacked matrix product
+            out[:, idx[:, None], idx[None, :]] = np.real((V[None, :, :] * e[:, None, :]) @ Vinv)
+            out[:, idx, n] = np.real((phi * (Vinv @ b[idx])[None, :]) @ V.T)
         return out
     from scipy.linalg import expm
 
@@ -176,12 +185,20 @@ def _monodromy(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.complex128]]:
     """Monodromy matrix Phi, forced part c and Floquet multipliers (by decreasing modulus)."""
     n = props[0].shape[-1] - 1  # augmented propagators [[Phi, c], [0, 1]]
-    monodromy = np.eye(n + 1)
-    for P in np.concatenate(props):
-        monodromy = P @ monodromy
+    monodromy = _ordered_product(np.concatenate(props))
     Phi, c = monodromy[:n, :n], monodromy[:n, n]
     multipliers = np.linalg.eigvals(Phi)
     return Phi, c, multipliers[np.argsort(-np.abs(multipliers))]
+
+
+def _ordered_product(P: NDArray[np.float64]) -> NDArray[np.float64]:
+    """P[-1] @ ... @ P[1] @ P[0] for a stack of square matrices, by pairwise stacked products
+    (log2(n) NumPy calls instead of n)."""
+    while P.shape[0] > 1:
+        if P.shape[0] % 2:
+            P = np.concatenate((P, np.eye(P.shape[-1])[None]))
+        P = P[1::2] @ P[0::2]
+    return P[0]
 
 
 def _require_piecewise_affine(p: GearParameters) -> None:
@@ -282,6 +299,11 @@ def _check_settings(p: GearParameters, samples_per_period: int, n_harmonics: int
 _START, _GAUSS, _UNIFORM, _PANEL_EDGE = 0, 1, 2, 3
 
 
+@lru_cache(maxsize=16)
+def _gauss_legendre(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    return np.polynomial.legendre.leggauss(n)
+
+
 @dataclass(frozen=True)
 class _MarchPoints:
     """Per mesh segment: the sorted times the orbit is carried to, their quadrature weights and kinds."""
@@ -298,7 +320,7 @@ def _march_points(T: float, pieces: Iterable[tuple[float, float]], samples_per_p
     ``pieces`` are the (start, end) times, s, of the smooth pieces of a period of length T: the mesh
     segments here, a period class's pieces in :mod:`gearlib.revolution`.
     """
-    gl_x, gl_w = np.polynomial.legendre.leggauss(gauss_points)
+    gl_x, gl_w = _gauss_legendre(gauss_points)
     t_uniform = np.arange(samples_per_period) * (T / samples_per_period)
     out = _MarchPoints([], [], [])
     for a, bnd in pieces:

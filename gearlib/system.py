@@ -175,12 +175,12 @@ class GearSystem:
     @cached_property
     def segments_reduced(self) -> tuple[SegmentMatrices, ...]:
         """Segment matrices of the reduced 11-state (the periodic solver's)."""
-        return tuple(_segment_matrices(self, s, True) for s in mesh_segments(self.params))
+        return _segment_matrices(self, True)
 
     @cached_property
     def segments_full(self) -> tuple[SegmentMatrices, ...]:
         """Segment matrices of the full 12-state (only time integration needs them)."""
-        return tuple(_segment_matrices(self, s, False) for s in mesh_segments(self.params))
+        return _segment_matrices(self, False)
 
     @property
     def mesh_period(self) -> float:
@@ -299,10 +299,13 @@ _BATCH_FAILED: set[Callable[..., Any]] = set()
 
 def _stacked_array(rows: Any, *args: Any, **kwargs: Any) -> NDArray[np.float64]:
     """``array`` for a lambdified matrix whose entries are scalars or arrays of one shape (n,): the
-    entries broadcast and stacked to shape (n, n_rows, n_cols)."""
-    entries = np.broadcast_arrays(*(np.asarray(e, dtype=float) for row in rows for e in row))
-    stacked = np.stack(entries, axis=-1)
-    return stacked.reshape(stacked.shape[:-1] + (len(rows), len(rows[0])))
+    entries broadcast into a stack of shape (n, n_rows, n_cols)."""
+    n = next((np.shape(e)[0] for row in rows for e in row if np.ndim(e)), 1)
+    out = np.empty((n, len(rows), len(rows[0])))
+    for i, row in enumerate(rows):
+        for j, e in enumerate(row):
+            out[:, i, j] = e
+    return out
 
 
 @lru_cache(maxsize=None)
@@ -323,23 +326,25 @@ def _batched_function(fn: Callable[..., Any]) -> Callable[..., NDArray[np.float6
     return types.FunctionType(fn.__code__, namespace, fn.__name__, fn.__defaults__, fn.__closure__)
 
 
-def _segment_matrices(sys_: GearSystem, seg: MeshSegment, reduced: bool) -> SegmentMatrices:
+def _segment_matrices(sys_: GearSystem, reduced: bool) -> tuple[SegmentMatrices, ...]:
     # The coefficients are affine in t inside a segment; sampling two interior points recovers A(t)
-    # exactly and avoids evaluating at the switching instants themselves (one-sided limits).
-    dt = seg.t_end - seg.t_start
-    t1, t2 = seg.t_start + dt / 3.0, seg.t_start + 2.0 * dt / 3.0
-    c1 = sys_.coefficients(t1).scalars()
-    c2 = sys_.coefficients(t2).scalars()
-    A1, A2 = sys_.state_matrix(c1, reduced), sys_.state_matrix(c2, reduced)
-    rate = (A2 - A1) / (t2 - t1)
-    return SegmentMatrices(
-        segment=seg,
-        A_start=A1 - (t1 - seg.t_start) * rate,
-        A_rate=rate,
-        b=sys_.forcing(reduced),
-        mesh_row=sys_.mesh_force_row(c1, reduced),
-        mu=c1.mu,
-    )
+    # exactly and avoids evaluating at the switching instants themselves (one-sided limits). All
+    # segments' points go through one batched evaluation of the derivation's matrices.
+    segments = mesh_segments(sys_.params)
+    t = np.array([[s.t_start + (s.t_end - s.t_start) / 3.0, s.t_start + 2.0 * (s.t_end - s.t_start) / 3.0]
+                  for s in segments])
+    coefficients = sys_.coefficients(t.ravel())
+    A = sys_.state_matrices(coefficients, reduced)
+    rows = sys_.mesh_force_rows(coefficients, reduced)
+    b = sys_.forcing(reduced)
+    mu = np.asarray(coefficients.mu, dtype=float)
+    out = []
+    for i, seg in enumerate(segments):
+        (t1, t2), A1, A2 = t[i], A[2 * i], A[2 * i + 1]
+        rate = (A2 - A1) / (t2 - t1)
+        out.append(SegmentMatrices(segment=seg, A_start=A1 - (t1 - seg.t_start) * rate, A_rate=rate, b=b,
+                                   mesh_row=rows[2 * i], mu=float(mu[2 * i])))
+    return tuple(out)
 
 
 @lru_cache(maxsize=64)
