@@ -17,7 +17,7 @@ STAMP := $(VENV)/.installed
 HTML := _build/html
 
 .PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
-        placeholders open lab notebooks bench scorecard clean derived book-student test-layout test-student
+        placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -156,17 +156,27 @@ bench: $(STAMP)
 # with the notebook, and --allow-root only when run as root. Saving a view changes no tracked file.
 LAB_STAMP := $(VENV)/.lab-installed
 LAB_SETTINGS := $(VENV)/share/jupyter/lab/settings/overrides.json
-$(LAB_STAMP): $(STAMP) requirements/lock.txt
+$(LAB_STAMP): $(STAMP) requirements/lock.txt scripts/jupyter_settings.py
 	$(PIP) install --quiet -c requirements/lock.txt jupyterlab
-	mkdir -p $(dir $(LAB_SETTINGS))
-	printf '%s\n' '{"@jupyter-widgets/jupyterlab-manager:plugin": {"saveState": true},' \
-	    '"@jupyterlab/apputils-extension:notification": {"fetchNews": "false", "checkForUpdates": false}}' \
-	    > $(LAB_SETTINGS)
+	$(PY) scripts/jupyter_settings.py $(LAB_SETTINGS)
 	touch $@
 
+# The reader's copies live in $(LAB_WORK)/ (git-ignored, kept by make clean): a chapter is copied
+# there from the views only if the reader has no copy yet, so saved work is never overwritten;
+# `make lab-reset CHAPTER=spectra` deletes one copy, and the next `make lab` brings the original back.
+LAB_WORK := workspace
 lab: $(LAB_STAMP) views
-	$(VENV)/bin/jupyter trust $(VIEWS)/*.ipynb
-	$(VENV)/bin/jupyter lab $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) $(VIEWS)/
+	@mkdir -p $(LAB_WORK)
+	@for f in $(VIEWS)/*.ipynb; do n=$$(basename $$f); \
+	  if [ -e $(LAB_WORK)/$$n ]; then echo "kept your copy of $$n (make lab-reset CHAPTER=$${n%.ipynb} restores the original)"; \
+	  else cp $$f $(LAB_WORK)/$$n && $(VENV)/bin/jupyter trust $(LAB_WORK)/$$n; fi; done
+	$(VENV)/bin/jupyter lab $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) $(LAB_WORK)/
+
+lab-reset:
+	@test -n "$(CHAPTER)" || { echo "usage: make lab-reset CHAPTER=spectra (a chapter's file name without .ipynb)"; exit 2; }
+	@test -e $(LAB_WORK)/$(CHAPTER).ipynb || { echo "no copy of $(CHAPTER).ipynb in $(LAB_WORK)/"; exit 2; }
+	rm $(LAB_WORK)/$(CHAPTER).ipynb
+	@echo "removed your copy; make lab opens the original $(CHAPTER).ipynb again"
 
 # The chapters as JupyterLab and JupyterLite show them (scripts/chapter_views.py): prose numbers,
 # figures, exercises and references rendered from the stored outputs, the glue bookkeeping removed.

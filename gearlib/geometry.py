@@ -25,7 +25,8 @@ from .involute import contact_path
 from .paper import PRINTED_CONTACT_RATIO
 from .parameters import GearParameters
 
-__all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "PRINTED_CONTACT_RATIO"]
+__all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "valid_addendum_range",
+           "PRINTED_CONTACT_RATIO"]
 
 
 def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
@@ -38,6 +39,24 @@ def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
         contact ratio = path length / base pitch (dimensionless).
     """
     return contact_path(p.z_p, p.r_p, p.r_g, p.alpha_deg, p.h_a)
+
+
+def valid_addendum_range(p: GearParameters) -> tuple[float, float]:
+    """The addenda h_a (m) for which the model holds with ``p``'s other dimensions: the open interval
+    where 1 < contact ratio < 2 and the tip circles stay inside the tangent points N1N2.
+
+    The contact ratio grows with h_a (from 0 at h_a = 0), so each end is one root (Brent's method).
+    """
+    from scipy.optimize import brentq
+
+    alpha = math.radians(p.alpha_deg)
+    n1n2 = (p.r_p + p.r_g) * math.sin(alpha)
+    # Interference: the tip radius r + h_a reaches sqrt(N1N2^2 + r_b^2) on one of the wheels.
+    h_interference = min(math.hypot(n1n2, r * math.cos(alpha)) - r for r in (p.r_p, p.r_g))
+    eps = lambda h: contact_path(p.z_p, p.r_p, p.r_g, p.alpha_deg, h)[2]  # noqa: E731
+    lo = brentq(lambda h: eps(h) - 1.0, 0.0, h_interference, xtol=1e-12)
+    hi = brentq(lambda h: eps(h) - 2.0, lo, h_interference, xtol=1e-12) if eps(h_interference) > 2.0 else h_interference
+    return lo, hi
 
 
 def contact_ratio_of(p: GearParameters) -> float:

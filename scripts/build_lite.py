@@ -39,6 +39,11 @@ import time
 import zipfile
 from pathlib import Path
 
+from jupyter_settings import overrides
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_ext"))
+from live_links import CONTENTS_STORAGE_NAME  # noqa: E402  (the book's pages delete saved copies from it)
+
 ROOT = Path(__file__).resolve().parents[1]
 DL = ROOT / ".cache" / "lite"                     # downloads, re-verified by sha256 on every run
 PYTHON = Path(sys.executable)                     # .venv-lite's interpreter
@@ -262,15 +267,16 @@ def write_lite_dir(lite: Path, contents: Path, views: list[Path]) -> None:
         "jupyter-lite-schema-version": 0,
         "jupyter-config-data": {
             "appName": "gearlib: the book, live",
+            # A fixed name, so that the book's pages (same origin) can find a reader's saved copy
+            # of a chapter and delete it to start over (book/_ext/live_links.py).
+            "contentsStorageName": CONTENTS_STORAGE_NAME,
             "litePluginSettings": {"@jupyterlite/pyodide-kernel-extension:kernel": {
                 "pyodideUrl": "./static/pyodide/pyodide.js", "disablePyPIFallback": True}},
         },
     }
     (lite / "jupyter-lite.json").write_text(json.dumps(settings, indent=2) + "\n")
-    overrides = {  # no check for news or updates (it would reach jupyter.org)
-        "@jupyterlab/apputils-extension:notification": {"checkForUpdates": False, "fetchNews": "false"},
-    }
-    (lite / "overrides.json").write_text(json.dumps(overrides, indent=2) + "\n")
+    # no news check; the arrow keys reach a focused slider (scripts/jupyter_settings.py)
+    (lite / "overrides.json").write_text(json.dumps(overrides(save_widget_state=False), indent=2) + "\n")
 
 
 def check_site(site: Path) -> dict:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import ast
 import copy
+import html
 import re
 import sys
 from dataclasses import dataclass, field
@@ -159,15 +160,19 @@ def _explicit(content: str) -> tuple[str, str]:
 def _directive(ctx: _Context, name: str, argument: str, options: dict[str, str], body: str) -> str:
     body = render_text(ctx, body)
     if name == "admonition":
-        lines = [f"**{argument}**", ""] + body.splitlines()
-        return "\n".join("> " + line if line else ">" for line in lines)
+        # JupyterLab styles Bootstrap's alert boxes; the blank lines let the markdown inside render.
+        kind = "alert-info" if "goal" in argument.lower() else "alert-warning"
+        return f'<div class="alert alert-block {kind}">\n\n**{argument}**\n\n{body}\n\n</div>\n'
+
     if name == "glue:figure":
         label = options.get("name", argument)
         if argument not in ctx.images:
             raise KeyError(f"{ctx.chapter}: {{glue:figure}} {argument} has no stored image (re-execute the chapter)")
         ctx.attachments[f"{argument}.png"] = {"image/png": ctx.images[argument]}
         number = ctx.numbering.figures.get(label, "Figure")
-        return f"![{number}: {_alt_text(body) or argument}](attachment:{argument}.png)\n\n*{number}.* {body}"
+        alt = html.escape(f"{number}: {_alt_text(body) or argument}", quote=True)
+        return (f'<p align="center"><img src="attachment:{argument}.png" alt="{alt}"/></p>\n\n'
+                f"*{number}.* {body}")
     if name == "exercise":
         return f"#### {ctx.numbering.exercises.get(options.get('label', ''), 'Exercise')}\n\n{body}"
     if name in ("solution", "solution-start"):
@@ -224,10 +229,24 @@ def _markdown_cells(source: str, attachments: dict[str, dict[str, str]]) -> list
     return cells
 
 
+def _is_glue(node: ast.stmt) -> bool:
+    return (isinstance(node, ast.Expr) and isinstance(node.value, ast.Call)
+            and isinstance(node.value.func, ast.Name) and node.value.func.id == "glue")
+
+
+def _glued_figure(node: ast.stmt, figures: set[str]) -> ast.expr | None:
+    """The figure expression of ``glue("name", fig, ...)`` when ``name`` is a glued figure."""
+    if _is_glue(node) and len(node.value.args) >= 2:
+        name = node.value.args[0]
+        if isinstance(name, ast.Constant) and name.value in figures:
+            return node.value.args[1]
+    return None
+
+
 def _is_bookkeeping(node: ast.stmt) -> bool:
     """A ``glue(...)`` call, the import of ``glue``, or a loop/branch/with made only of those."""
-    if isinstance(node, ast.Expr) and isinstance(node.value, ast.Call):
-        return isinstance(node.value.func, ast.Name) and node.value.func.id == "glue"
+    if _is_glue(node):
+        return True
     if isinstance(node, ast.ImportFrom):
         return node.module == "myst_nb" and [a.name for a in node.names] == ["glue"]
     if isinstance(node, (ast.For, ast.While, ast.If, ast.With)) and not getattr(node, "orelse", []):
@@ -235,19 +254,27 @@ def _is_bookkeeping(node: ast.stmt) -> bool:
     return False
 
 
-def strip_bookkeeping(source: str) -> str:
+def strip_bookkeeping(source: str, figures: set[str] = frozenset()) -> str:
     """``source`` without its glue bookkeeping (the book's way of handing numbers to the prose).
 
-    Lines are removed, not re-printed, so comments and layout of the physics stay as written.
+    Lines are removed, not re-printed, so comments and layout of the physics stay as written. A glued
+    figure (``figures``: the names of the chapter's glued figures) becomes ``display(fig)``, so that a
+    reader who re-runs the chapter with other parameters sees the figure they made under the cell.
     """
     if "glue" not in source:
         return source
     lines = source.rstrip("\n").split("\n")
     drop: set[int] = set()
+    shown: dict[int, str] = {}
 
     def visit(body: list[ast.stmt]) -> None:
         for node in body:
-            if _is_bookkeeping(node):
+            figure = _glued_figure(node, figures)
+            if figure is not None:
+                drop.update(range(node.lineno - 1, node.end_lineno))
+                indent = lines[node.lineno - 1][: node.col_offset]
+                shown[node.lineno - 1] = f"{indent}display({ast.unparse(figure)})"
+            elif _is_bookkeeping(node) and not any(_glued_figure(n, figures) is not None for n in ast.walk(node)):
                 drop.update(range(node.lineno - 1, node.end_lineno))
             else:
                 for child in ("body", "orelse", "finalbody"):
@@ -262,7 +289,7 @@ def strip_bookkeeping(source: str) -> str:
     if len(python.split("\n")) != len(lines):
         raise ValueError(f"cannot map the lines of this cell back after IPython's transform:\n{source}")
     visit(ast.parse(python).body)
-    kept = [line for i, line in enumerate(lines) if i not in drop]
+    kept = [shown.get(i, line) for i, line in enumerate(lines) if i not in drop or i in shown]
     return "\n".join(kept).strip("\n")
 
 
@@ -282,17 +309,57 @@ def view(path: Path, numbering: Numbering, bib: dict[str, tuple[str, str]]) -> n
             continue
         c = copy.deepcopy(cell)
         if c.cell_type == "code":
-            c.source = strip_bookkeeping(c.source)
-            c.outputs = [o for o in c.outputs if not any(k.startswith(RECORD) for k in o.get("data", {}))]
+            c.source = strip_bookkeeping(c.source, set(images))
+            c.outputs = [_widget_placeholder(o) if WIDGET in o.get("data", {}) else o for o in c.outputs
+                         if not any(k.startswith(RECORD) for k in o.get("data", {}))]
             if not c.source.strip() and not c.outputs:
                 continue
             # A removed cell may still define what later cells use: it stays, folded away.
             if {"remove-input", "hide-input", "remove-cell"} & set(tags):
                 c.metadata.setdefault("jupyter", {})["source_hidden"] = True
         out.cells.append(c)
+    out.cells[1:1] = _opening_cells()  # after the title cell
     for i, cell in enumerate(out.cells):
         cell["id"] = f"{path.stem}-view-{i:03d}"
     return out
+
+
+WIDGET = "application/vnd.jupyter.widget-view+json"
+#: What a stored widget output becomes: the live widget appears only when its cell runs (the stored
+#: one has no kernel behind it, and an untrusted copy would show its raw repr, "VBox(children=...").
+WIDGET_PLACEHOLDER = ("*An interactive widget: run this cell (or Run ▸ Run All Cells) to get its "
+                      "sliders and figure. After a kernel restart, run it again.*")
+
+
+def _widget_placeholder(output: nbformat.NotebookNode) -> nbformat.NotebookNode:
+    return nbformat.v4.new_output("display_data", data={"text/markdown": WIDGET_PLACEHOLDER,
+                                                        "text/plain": WIDGET_PLACEHOLDER})
+
+
+#: The hidden first code cell of every view: Matplotlib's one-time font-cache message (a warning on
+#: stderr, shown as a red box as the first output of every live chapter) is not for the reader.
+SETUP_SOURCE = ("# Setup of this copy of the chapter, nothing of the model: keep Matplotlib's one-time\n"
+                "# \"building the font cache\" message out of the outputs.\n"
+                "import logging\n\n"
+                "logging.getLogger(\"matplotlib.font_manager\").setLevel(logging.ERROR)")
+#: The first markdown cell of every view: where its numbers come from, what to run, how to get back.
+OPENING_NOTE = (
+    '<div class="alert alert-block alert-success">\n\n'
+    "**Using this copy of the chapter.** Run everything first: *Run ▸ Run All Cells*. "
+    "The numbers and figures in the text were computed when the book was built, with the Table 1 "
+    "defaults (`p = GearParameters()`); change a parameter in a code cell and run it, and your result "
+    "appears under the cell (the text keeps the book's values). A cell uses what the cells above it "
+    "defined: after a kernel restart, run those first (*Run ▸ Run All Above Selected Cell*). "
+    "Your edits are kept (in this browser, or in `workspace/` with `make lab`); the book's page of "
+    "this chapter (your browser's *Back* button) has a link to start over from the original.\n\n</div>"
+)
+
+
+def _opening_cells() -> list[nbformat.NotebookNode]:
+    setup = nbformat.v4.new_code_cell(SETUP_SOURCE)
+    setup.metadata["jupyter"] = {"source_hidden": True}
+    setup.metadata["tags"] = ["view-setup"]
+    return [nbformat.v4.new_markdown_cell(OPENING_NOTE), setup]
 
 
 def main(argv: list[str]) -> int:

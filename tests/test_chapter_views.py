@@ -72,7 +72,7 @@ def test_every_glued_figure_and_number_reaches_the_view(name):
     for cell in nb.cells:
         for key, bundle in cell.get("attachments", {}).items():
             assert bundle["image/png"] == images[key[:-4]]
-            assert f"(attachment:{key})" in cell.source
+            assert f'src="attachment:{key}"' in cell.source
     # every role of the prose had a stored value (render would raise otherwise): check a formatted one
     roles = re.findall(r"\{glue:text\}`([\w]+):([^`]+)`", md)
     assert roles
@@ -92,10 +92,12 @@ def test_rendering_of_roles_and_directives():
                                          "(Hamad et al., 2021), Hamad et al. (2021).")
     assert cv.render_text(ctx, "$$\na = b\n$$ (eq-a)") == "$$\na = b \\tag{2.3}\n$$"
     block = "```{admonition} Learning goals\n:class: tip\nYou can\n\n* do it\n```"
-    assert cv.render_text(ctx, block) == "> **Learning goals**\n>\n> You can\n>\n> * do it"
+    assert cv.render_text(ctx, block) == (
+        '<div class="alert alert-block alert-info">\n\n**Learning goals**\n\nYou can\n\n* do it\n\n</div>\n')
     fig = "```{glue:figure} f\n:name: fig-a\n\nThe $x$ caption.\n```"
     out = cv.render_text(ctx, fig)
-    assert out.startswith("![Fig. 2.1: The caption.](attachment:f.png)") and out.endswith("*Fig. 2.1.* The $x$ caption.")
+    assert out.startswith('<p align="center"><img src="attachment:f.png" alt="Fig. 2.1: The caption."/></p>')
+    assert out.endswith("*Fig. 2.1.* The $x$ caption.")
     assert ctx.attachments == {"f.png": {"image/png": "iVBORw0KGgo="}}
     exercise = "```{exercise}\n:label: ex-a\n\nDo it.\n```\n\n```{solution-start} ex-a\n:class: dropdown\n```\nAnswer."
     cells = cv._markdown_cells(cv.render_text(ctx, exercise), {})
@@ -129,3 +131,27 @@ def test_bookkeeping_is_stripped_and_the_rest_kept_as_written():
         "      % x)"
     )
     assert cv.strip_bookkeeping("y = 1") == "y = 1"
+    # a glued figure is displayed instead, so that a re-run shows the reader's own figure
+    figure_cell = 'glue("fig_a", fig_a, display=False)\nglue("n", 3.0, display=False)\nif True:\n    glue("fig_b", fb, display=False)'
+    assert cv.strip_bookkeeping(figure_cell, {"fig_a", "fig_b"}) == "display(fig_a)\nif True:\n    display(fb)"
+
+
+@pytest.mark.parametrize("name", [p.stem for p in CHAPTERS])
+def test_a_view_opens_with_how_to_use_it_and_no_stale_widget(name):
+    nb = _view(name)
+    assert nb.cells[1].cell_type == "markdown" and "Run All Cells" in nb.cells[1].source
+    assert "Table 1" in nb.cells[1].source and "start over" in nb.cells[1].source
+    setup = nb.cells[2]
+    assert setup.cell_type == "code" and setup.metadata["jupyter"]["source_hidden"] and "font_manager" in setup.source
+    for cell in nb.cells:
+        for out in cell.get("outputs", []):
+            assert cv.WIDGET not in out.get("data", {}) and "VBox(" not in str(out.get("data", {}))
+
+
+def test_every_glued_figure_is_displayed_again_where_it_was_glued():
+    """A reader who changes ``p`` and re-runs sees each figure follow: the view displays every figure
+    the chapter glued, right where it was glued."""
+    for path in CHAPTERS:
+        values, images = cv.glued_values(nbformat.read(path, as_version=4))
+        code = "\n".join(c.source for c in _view(path.stem).cells if c.cell_type == "code")
+        assert code.count("display(") >= len(images) > 0 or not images, path.stem

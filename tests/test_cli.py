@@ -216,3 +216,18 @@ def test_crack_command_reports_the_indicators(capsys):
 def test_crack_command_rejects_a_crack_the_model_cannot_hold(capsys):
     assert main(["crack", "--depth", "5e-3"]) == 2
     assert "depth" in capsys.readouterr().err
+
+
+def test_every_kit_legend_entry_is_drawn_in_its_figure():
+    """fig07 (without friction) once listed the "paper: lower bound" line only fig08 draws."""
+    import matplotlib.pyplot as plt
+
+    from gearlib.figures.paper_figures import draw_paper_figure
+
+    for number, expected in (("7", ["paper's amplitude"]), ("8", ["paper's amplitude", "paper: lower bound"])):
+        fig = draw_paper_figure(number)
+        labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
+        styles = {line.get_linestyle() for ax in fig.axes for line in ax.get_lines() if line.get_color() != "0.8"}
+        plt.close(fig)
+        assert labels == expected, number
+        assert ("--" in styles) and ((":" in styles) == (number == "8")), (number, styles)

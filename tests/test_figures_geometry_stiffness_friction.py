@@ -393,8 +393,8 @@ def shown(monkeypatch):
 
 
 def _parts(box: w.VBox):
-    controls_box, status, out = box.children
-    return list(controls_box.children), status, out
+    _, status, out, _note = box.children
+    return _base.controls_of(box), status, out
 
 
 @pytest.mark.parametrize("build", [stiffness_widget, friction_widget], ids=lambda f: f.__name__)
@@ -412,16 +412,25 @@ def test_widget_starts_with_a_figure_and_redraws(build, shown):
     assert status.value == ""
 
 
-def test_stiffness_widget_reports_out_of_range_addendum(shown):
+def test_stiffness_widget_addendum_slider_spans_the_valid_range_in_mm(shown):
+    from gearlib.geometry import contact_ratio_of, valid_addendum_range
+
     box = stiffness_widget()
     controls, status, out = _parts(box)
     h_a = next(c for c in controls if "h_a" in c.description)
-    before = len(shown)
-    h_a.value = h_a.max  # contact ratio above 2
-    assert "contact ratio" in status.value and "h_a" in status.value
-    assert len(shown) == before  # the last valid figure stays
-    h_a.value = 1.2e-3
-    assert status.value == "" and len(shown) == before + 1
+    lo, hi = valid_addendum_range(GearParameters())
+    assert h_a.value == pytest.approx(1.4) and h_a.step == 0.01  # mm
+    assert lo * 1e3 <= h_a.min < lo * 1e3 + 0.01 and hi * 1e3 - 0.01 < h_a.max <= hi * 1e3
+    for end in (h_a.min, h_a.max):  # both ends draw: no position of the slider is refused
+        before = len(shown)
+        h_a.value = end
+        assert status.value == "" and len(shown) == before + 1
+        assert 1.0 < contact_ratio_of(GearParameters(h_a=end * 1e-3)) < 2.0
+    # the log10 slider of k_pair: its value is the exponent, the SI value is written beside it
+    k = next(c for c in controls if "k_pair" in c.description)
+    assert k.description.startswith("log₁₀") and k.value == pytest.approx(7.0)
+    k.value = 6.8
+    assert box.children[0].children[1].value == "k_pair = 6.31e+06 N/m"
 
 
 def test_friction_widget_toggles_torque_sign(shown):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -268,12 +270,12 @@ def test_modes_widget_redraws(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(base, "show_figure", lambda fig: shown.append(fig))
     box = modes_widget()
     assert isinstance(box, w.VBox)
-    controls = box.children[0].children
+    controls = base.controls_of(box)
     out, table = box.children[2].children
     assert isinstance(out, w.Output) and isinstance(shown[-1], Figure)
     first = table.value
     assert "mode" in first
-    controls[0].value = 3e7  # k_by
+    controls[0].value = math.log10(3e7)  # k_by, a log10 slider
     assert len(shown) == 2 and table.value != first
     controls[4].value = "as-printed"
     assert len(shown) == 3

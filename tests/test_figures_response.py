@@ -432,7 +432,9 @@ def solved(monkeypatch):
 
 
 def _slider(box, description_start):
-    controls = box.children[0].children
+    from gearlib.widgets._base import controls_of
+
+    controls = controls_of(box)
     return next(c for c in controls if c.description.startswith(description_start))
 
 
@@ -440,7 +442,7 @@ def _slider(box, description_start):
 def test_widget_draws_and_redraws(builder, shown, solved):
     box = builder()
     assert isinstance(box, w.VBox)
-    assert isinstance(box.children[-1], w.Output)
+    assert isinstance(box.children[-2], w.Output) and "run this cell again" in box.children[-1].value
     assert len(shown) == 1 and isinstance(shown[0], Figure)
     assert [p.mu0 for p in solved] == [0.0, 0.1]  # without, with
     legend_labels = [t.get_text() for t in shown[0].axes[0].get_legend().get_texts()]

@@ -387,7 +387,9 @@ def test_widget_draws_and_redraws(shown):
     box = variant_widget()
     assert isinstance(box, w.VBox)
     assert len(shown) == 1 and isinstance(shown[0], Figure)
-    dropdown, slider = box.children[0].children[:2]
+    from gearlib.widgets._base import controls_of
+
+    dropdown, slider = controls_of(box)
     assert dropdown.value == "derived" and "tanh" not in dropdown.options
     dropdown.value = "single-pair"
     assert len(shown) == 2 and "single-pair" in shown[-1].axes[0].get_title()

@@ -256,10 +256,12 @@ def shown(monkeypatch):
 def test_sweep_widget_starts_with_a_figure_and_redraws(shown):
     box = sweep_widget(n_speeds=6)
     assert isinstance(box, w.VBox)
-    controls_box, status, out = box.children
+    from gearlib.widgets._base import controls_of
+
+    controls_box, status, out, note = box.children
     assert isinstance(out, w.Output)
     assert len(shown) == 1 and isinstance(shown[0], Figure)
-    rng, mu0 = controls_box.children
+    rng, mu0 = controls_of(box)
     rng.value = (1000.0, 2000.0)
     assert len(shown) == 2 and shown[1] is not shown[0]
     assert shown[1].axes[-1].get_xlim()[1] < 2100.0

@@ -108,3 +108,20 @@ def test_textbook_reference_agrees_with_the_plane_construction(params):
     f = line_of_action_frame(params)
     assert ref.ac == pytest.approx(tip_circle_crossing(f.O2, ref.r_ag, f.N1, f.u)[0], rel=1e-12)
     assert ref.n1n2 == pytest.approx(np.linalg.norm(f.N2 - f.N1), rel=1e-12)
+
+
+def test_valid_addendum_range_is_where_the_model_holds():
+    from gearlib.geometry import contact_ratio_of, valid_addendum_range
+
+    p = GearParameters()
+    lo, hi = valid_addendum_range(p)
+    assert lo < p.h_a < hi
+    # the ends are where the contact ratio reaches 1 and 2 (neither wheel interferes here)
+    assert contact_ratio_of(p.replace(h_a=lo * (1 + 1e-9))) == pytest.approx(1.0, abs=1e-6)
+    assert contact_ratio_of(p.replace(h_a=hi * (1 - 1e-9))) == pytest.approx(2.0, abs=1e-6)
+    for h in (lo * (1 - 1e-6), hi * (1 + 1e-6)):
+        with pytest.raises(ValueError, match="contact ratio"):
+            p.replace(h_a=h)
+    # a wider pressure angle shortens the path per unit addendum: the range moves up
+    wide = valid_addendum_range(p.replace(alpha_deg=25.0))
+    assert wide[0] > lo

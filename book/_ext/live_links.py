@@ -16,6 +16,9 @@ import re
 from typing import Any
 
 LIVE_ROOT = "lite"  # the JupyterLite site, relative to the HTML root
+#: IndexedDB database of the live site's saved chapters (``contentsStorageName`` of its
+#: jupyter-lite.json, written by scripts/build_lite.py from this constant).
+CONTENTS_STORAGE_NAME = "gearlib book live"
 _WIDGET_OUTPUT = re.compile(
     r'(<div class="cell_output docutils container">)'
     r'(?=(?:(?!<div class="cell[ "]).)*?application/vnd\.jupyter\.widget-view\+json)',  # within one cell
@@ -31,11 +34,16 @@ def live_url(pagename: str) -> str:
 
 
 def _banner(pagename: str) -> str:
+    url = live_url(pagename)
+    notebook = pagename.rsplit("/", 1)[-1] + ".ipynb"
+    start_over = (f"return gearlibStartOver(event, '{CONTENTS_STORAGE_NAME}', '{notebook}', this.href)")
     return (
         '<div class="admonition tip live-link"><p class="admonition-title">Run this chapter</p>'
-        f'<p><a class="reference external" href="{live_url(pagename)}">Run this chapter live in your browser</a>'
+        f'<p><a class="reference external" href="{url}">Run this chapter live in your browser</a>'
         " &mdash; no installation, nothing leaves your computer; the first start takes about half a minute "
-        "(the page must be served over http: <code>make serve</code>). "
+        "(the page must be served over http: <code>make serve</code>). Your edits are kept in this browser; "
+        f'<a class="reference external live-start-over" href="{url}" onclick="{start_over}">'
+        "start over from the original</a> deletes them and opens the chapter as the book has it. "
         "Or open it in JupyterLab with <code>make lab</code>.</p></div>"
     )
 
@@ -64,4 +72,5 @@ def add_live_links(app: Any, pagename: str, templatename: str, context: dict, do
 def setup(app: Any) -> dict:
     app.add_config_value("live_links", True, "html", types=[bool])
     app.connect("html-page-context", add_live_links)
+    app.connect("builder-inited", lambda app: app.config.live_links and app.add_js_file("live.js"))
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -208,3 +208,25 @@ def legend_off_data(ax: Axes, handles: list[Any] | None = None, labels: list[str
         return figure_legend(fig, handles, labels, where=where, ncols=ncols, **kw)  # type: ignore[arg-type]
     return ax.legend(handles, labels, loc=f"{where} center", bbox_to_anchor=(0.5, 1.0 if where == "upper" else 0.0),
                      bbox_transform=fig.transFigure, ncols=ncols, **kw)
+
+
+def log_axis(ax: Axes, which: str, labels: str = "decades") -> None:
+    """``ax``'s x or y axis (``which``) logarithmic, in the one style of every figure of the book.
+
+    ``labels="decades"``: a label at each power of ten, as $10^k$; ``labels="1-2-5"``: plain numbers
+    at 1, 2 and 5 times the powers of ten (for axes that span about a decade, such as natural
+    frequencies in Hz). Minor ticks stay, unlabelled.
+    """
+    from matplotlib.ticker import FuncFormatter, LogFormatterSciNotation, LogLocator, NullFormatter
+
+    if labels not in ("decades", "1-2-5") or which not in ("x", "y"):
+        raise ValueError(f"which={which!r}, labels={labels!r}: valid are 'x' or 'y', and 'decades' or '1-2-5'")
+    (ax.set_xscale if which == "x" else ax.set_yscale)("log")
+    axis = ax.xaxis if which == "x" else ax.yaxis
+    if labels == "decades":
+        axis.set_major_locator(LogLocator(base=10.0, numticks=6))
+        axis.set_major_formatter(LogFormatterSciNotation(base=10.0))
+    else:
+        axis.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0), numticks=12))
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    axis.set_minor_formatter(NullFormatter())

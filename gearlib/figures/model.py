@@ -210,7 +210,8 @@ def _draw_coordinates(ax: Axes, d: _Drawing) -> None:
         ax.text(O[0] + arm + 0.03, O[1] - 0.05, f"$x_{name}$", color=col, ha="left", va="top")
         _arrow(ax, O, O + np.array([0.0, arm]), color=col)
         ax.text(O[0] + 0.06, O[1] + arm + 0.02, f"$y_{name}$", color=col, ha="left", va="bottom")
-    _rotation_arrow(ax, O_p, 0.62, 200.0, 60.0, "$\\theta_p,\\ T_p$", color=COLORS["pinion"], label_radius=0.42)
+    # The label inside the arc at 12 pt would cross it: it goes between the arc and the rim.
+    _rotation_arrow(ax, O_p, 0.5, 200.0, 60.0, "$\\theta_p,\\ T_p$", color=COLORS["pinion"], label_radius=0.8)
     _rotation_arrow(ax, O_g, 0.55, 300.0, -60.0, "$\\theta_g,\\ T_g$", color=COLORS["gear"], label_radius=0.32)
 
 
@@ -233,7 +234,8 @@ def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -
         draw(ax, d)
     O_p, O_g, rp, rg, reach = d.O_p, d.O_g, d.rp, d.rg, _REACH
     ax.set_aspect("equal")
-    ax.set_xlim(O_p[0] - rp - reach - 0.15, O_g[0] + rg + reach + 0.15)
+    # Room beyond the side walls for their hatched blocks (depth 0.18 of their size, 0.11 here).
+    ax.set_xlim(O_p[0] - rp - reach - 0.3, O_g[0] + rg + reach + 0.3)
     ax.set_ylim(O_p[1] - rp - reach - 0.15, O_g[1] + rg + reach + 0.15)
     ax.set_axis_off()
     return fig

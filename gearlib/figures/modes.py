@@ -15,9 +15,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.ticker import (
-    AutoMinorLocator, FuncFormatter, LogFormatter, LogLocator, MaxNLocator, NullFormatter, NullLocator,
-)
+from matplotlib.ticker import AutoMinorLocator, MaxNLocator
 from matplotlib.transforms import blended_transform_factory
 from numpy.typing import NDArray
 
@@ -26,7 +24,7 @@ from ..geometry import gear_geometry
 from ..modal import ModalAnalysis
 from ..paper import PAPER
 from ..studies import MeanSystemResponse, StiffnessScan
-from ._style import COLORS, FIGURE_DPI, FIGURE_WIDTH_IN, LABELS, figure_legend, new_axes, styled
+from ._style import COLORS, FIGURE_DPI, FIGURE_WIDTH_IN, LABELS, figure_legend, log_axis, new_axes, styled
 
 __all__ = ["modal_table", "frequency_response_figure", "modes_vs_bearing_stiffness_figure"]
 
@@ -239,9 +237,7 @@ def _frf_panel(ax: Axes, f: NDArray[np.float64], curves: dict[str, NDArray[np.co
                     label=_DOF_TEX[dof])
     ax.set_ylabel(ylabel)
     ax.grid(alpha=0.3)
-    ax.yaxis.set_minor_locator(NullLocator())  # fewer ticks and no mathtext labels: faster redraws
-    ax.yaxis.set_major_formatter(LogFormatter())
-    ax.yaxis.set_major_locator(LogLocator(numticks=4))
+    log_axis(ax, "y")
     ax.xaxis.set_major_locator(MaxNLocator(3, steps=[1, 2, 5, 10]))  # at 12 pt, four labels would touch
     ax.xaxis.set_minor_locator(AutoMinorLocator(2))
     ax.set_xlim(float(f.min()), float(f.max()))
@@ -294,12 +290,8 @@ def modes_vs_bearing_stiffness_figure(scan: StiffnessScan, *, ax: Axes | None = 
     for value, name, ha in ((p.k_bx, "$k_{bx}$", "right"), (p.k_by, "$k_{by}$", "left")):
         ax.axvline(value, color="black", lw=0.8, ls=":")
         ax.text(value, 0.01, f" {name} " if ha == "left" else f"{name} ", transform=tr, ha=ha, va="bottom")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    # Frequencies as plain numbers at 1, 2, 5 x 10^n (the default would label minor ticks "6 x 10^2").
-    ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
-    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-    ax.yaxis.set_minor_formatter(NullFormatter())
+    log_axis(ax, "x")
+    log_axis(ax, "y", "1-2-5")  # frequencies span about a decade: plain numbers at 1, 2, 5 x 10^n
     ax.set_xlabel("bearing stiffness\n$k_{bx} = k_{by}$ (N/m)")
     ax.set_ylabel("natural frequency (Hz)")
     ax.grid(alpha=0.3, which="both")

@@ -24,6 +24,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 from pathlib import Path
 
 import matplotlib
@@ -205,13 +206,22 @@ def _keep_panels(fig: Figure, rows: tuple[int, ...]) -> None:
         entries = getattr(leg, "gearlib_entries", None)
         if entries is None:
             continue
-        keep = [(h, lab) for h, lab in entries if getattr(h, "axes", None) is None or h.axes in kept]
+        keep = [(h, lab) for h, lab in entries if _drawn_in(h, kept)]
         ncols = getattr(leg, "_ncols", 1)
         leg.remove()
         if keep:
             figure_legend(fig, [h for h, _ in keep], [lab for _, lab in keep], ncols=ncols)
     w, h = fig.get_size_inches()
     fig.set_size_inches(w, _FIXED_HEIGHT_IN + (h - _FIXED_HEIGHT_IN) * len(kept) / n_rows)
+
+
+def _drawn_in(handle: Any, kept: list[Any]) -> bool:
+    """Whether a legend entry still shows in the ``kept`` axes: an artist of one of them, or a proxy
+    that names the panels it stands for (``gearlib_axes``); a proxy naming none stays."""
+    axes = getattr(handle, "gearlib_axes", None)
+    if axes is None:
+        axes = [handle.axes] if getattr(handle, "axes", None) is not None else None
+    return axes is None or any(a in kept for a in axes)
 
 
 def _draw(entry: PaperFigure, studies: _Studies) -> Figure:

@@ -151,10 +151,19 @@ def _paper_band(case: str, dof: str) -> tuple[float, bool] | None:
     return float(ref["peak"]), case == "with" and dof == "y_p"
 
 
-def _paper_handles() -> list[Line2D]:
-    """Legend entries of the paper's amplitude lines."""
-    return [Line2D([], [], color=COLORS["paper"], ls="--", lw=1.0, label="paper's amplitude"),
-            Line2D([], [], color=COLORS["paper"], ls=":", lw=1.2, label="paper: lower bound")]
+def _paper_handles(drawn: dict[bool, list[Axes]]) -> list[Line2D]:
+    """Legend entries of the paper's amplitude lines that were drawn (``drawn``: "lower bound" flag,
+    as :func:`_paper_band` gives it -> the panels that drew such a line): a kind not drawn is not
+    listed, and each entry names its panels (``gearlib_axes``), so that a figure cut down to some
+    panels (:mod:`gearlib.figures.paper_figures`) keeps only the entries it still draws."""
+    kinds = ((False, "--", 1.0, "paper's amplitude"), (True, ":", 1.2, "paper: lower bound"))
+    handles = []
+    for bound, ls, lw, label in kinds:
+        if drawn.get(bound):
+            h = Line2D([], [], color=COLORS["paper"], ls=ls, lw=lw, label=label)
+            h.gearlib_axes = list(drawn[bound])  # type: ignore[attr-defined]
+            handles.append(h)
+    return handles
 
 
 def _headroom(axes: Sequence[Axes], top: float) -> None:
@@ -184,6 +193,7 @@ def time_response_figure(
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
     fig, axes = _case_grid(fig, len(dofs))
+    drawn: dict[bool, list[Axes]] = {}
     for row, dof in enumerate(dofs):
         top = 0.0
         for col, res in enumerate(cases):
@@ -197,6 +207,7 @@ def time_response_figure(
             note = f"peak {peak:.0f}"
             if band is not None:
                 value, bound = band
+                drawn.setdefault(bound, []).append(ax)
                 top = max(top, value)
                 for sign in (1.0, -1.0):
                     ax.axhline(sign * value, color=COLORS["paper"], ls=":" if bound else "--", lw=1.2 if bound else 1.0,
@@ -208,8 +219,8 @@ def time_response_figure(
             ax.set_ylabel(_dof_label(dof))
         _headroom(axes[row], top if top > 0.0 else 1.0)
     axes[-1, -1].set_xlabel(LABELS["t_ms"])
-    if paper:
-        figure_legend(fig, _paper_handles())
+    if drawn:
+        figure_legend(fig, _paper_handles(drawn))
     return fig
 
 

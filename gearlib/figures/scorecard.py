@@ -40,6 +40,7 @@ from ._style import (
     OKABE_ITO,
     figure_legend,
     legend_off_data,
+    log_axis,
     new_axes,
     new_figure,
     styled,
@@ -254,8 +255,8 @@ def paper_vs_ours_figure(rows: Sequence[ScoreRow], *, ax: Axes | None = None) ->
     names = [_short(r.quantity) for r in amp]
     for r, name, ((dx, dy), ha, va) in zip(amp, names, _place_names(fractions, names, size_in=2.45)):
         ax.annotate(name, (r.paper, r.ours), textcoords="offset points", xytext=(72 * dx, 72 * dy), ha=ha, va=va)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    log_axis(ax, "x")
+    log_axis(ax, "y")
     ax.set_xlim(lo, hi)
     ax.set_ylim(lo, hi)
     ax.set_aspect("equal")
@@ -302,8 +303,8 @@ def identification_figure(study: IdentificationStudy, *, fig: Figure | None = No
                 label=f"paper: {PAPER['mode_5_hz']:.0f} Hz")
     ax1.axhline(bound, color="k", ls=":", lw=1.2, label=f"bound: {bound:.0f} Hz")
     ax1.axvline(p.k_by, color=COLORS["with"], lw=1.2, ls="--", label="book's $k_{by}$")
-    ax1.set_xscale("log")
-    ax1.set_yscale("log")
+    log_axis(ax1, "x")
+    log_axis(ax1, "y", "1-2-5")
     ax1.set_xlabel("bearing stiffness $k_{by}$ (N/m)")
     ax1.set_ylabel("natural frequency (Hz)")
     ax1.set_title(f"$k_{{bx}}$ = {p.k_bx:.2g} N/m")
@@ -319,8 +320,8 @@ def identification_figure(study: IdentificationStudy, *, fig: Figure | None = No
     ax2.annotate(f"min {top[i, j]:.0f} Hz\n(paper: {PAPER['mode_5_hz']:.0f} Hz)", (grid[j], grid[i]), textcoords="offset points",
                  xytext=(8, 8), color="w")
     ax2.plot(p.k_bx, p.k_by, "*", color=COLORS["with"], ms=12, mec="w", label="book's $k_{bx}$, $k_{by}$")
-    ax2.set_xscale("log")
-    ax2.set_yscale("log")
+    log_axis(ax2, "x")
+    log_axis(ax2, "y")
     ax2.set_xlabel("$k_{bx}$ (N/m)")
     ax2.set_ylabel("$k_{by}$ (N/m)")
     legend_off_data(ax2, where="lower")

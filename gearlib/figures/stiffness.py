@@ -49,8 +49,10 @@ def mesh_stiffness_figure(p: GearParameters, n_periods: int = 3, ax: Axes | None
     ax.annotate("", (0.0, y_arrow), (t_double * ms, y_arrow), arrowprops={"arrowstyle": "<->", "lw": 1.0})
     ax.text(0.0, y_arrow * 1.02, f"$(\\varepsilon - 1)\\,T_m$ = {g.contact_ratio - 1.0:.3f} $T_m$",
             ha="left", va="bottom")
+    # The single-contact stretch is a few pixels wide: a bracket, not a double arrow (its two heads
+    # would overlap into a blob).
     ax.annotate("", (t_double * ms, 0.88 * p.k_pair), (T * ms, 0.88 * p.k_pair),
-                arrowprops={"arrowstyle": "<->", "lw": 1.0})
+                arrowprops={"arrowstyle": "|-|,widthA=0.3,widthB=0.3", "lw": 1.0, "shrinkA": 0, "shrinkB": 0})
     ax.text(t_double * ms, 0.82 * p.k_pair, "$(2 - \\varepsilon)\\,T_m$: one pair", ha="left", va="top")
     ax.set_xlim(0.0, n_periods * T * ms)
     ax.set_ylim(0.0, 2.9 * p.k_pair)

@@ -20,7 +20,7 @@ from ..equations import DOF_NAMES
 from ..periodic import SteadyState
 from ..simulation import TimeResponse
 from ..sweep import SpeedSweep, StabilityMap
-from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, new_axes, new_figure, styled
+from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, log_axis, new_axes, new_figure, styled
 
 __all__ = [
     "periodic_check_figure",
@@ -101,12 +101,13 @@ def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", 
     ax1.set_ylabel(DOF_LABELS[dof])
     legend_off_data(ax1, where="upper")  # the top panel's legend above it, the bottom one's under it
     n = np.arange(1, n_periods + 1)
-    ax2.semilogy(n, dev_all, ".", color="k", ms=4, label="largest over the six DOFs")
-    ax2.semilogy(n, dev[i], "-", color=COLORS["with"], lw=0.9, alpha=0.7, label=DOF_LABELS[dof].split(" (")[0])
+    log_axis(ax2, "y")
+    ax2.plot(n, dev_all, ".", color="k", ms=4, label="largest over the six DOFs")
+    ax2.plot(n, dev[i], "-", color=COLORS["with"], lw=0.9, alpha=0.7, label=DOF_LABELS[dof].split(" (")[0])
     rho = ss.spectral_radius
     j = n_periods // 2
     ref = dev_all[j] * rho ** (n - n[j])
-    ax2.semilogy(n, ref, "--", color=COLORS["mode"], lw=1.2,
+    ax2.plot(n, ref, "--", color=COLORS["mode"], lw=1.2,
                  label=rf"$\propto |\lambda|_{{max}}^n$, $|\lambda|_{{max}}$ = {rho:.3f}")
     ax2.set_ylim(max(0.3 * float(dev_all.min()), 1e-16), 2.0 * float(dev_all.max()))
     ax2.set_xlabel("mesh period $n$ of the run (-)")
@@ -237,7 +238,7 @@ def order_plot_figure(
             ax.text(0.5, 0.5, "no response in this direction", transform=ax.transAxes, ha="center", va="center",
                     color=COLORS["paper"])
         else:
-            ax.set_yscale("log")
+            log_axis(ax, "y")
         for j, (i0, i1) in enumerate(unstable_spans):
             ax.axvspan(s[i0] - (pad if single else 0.0), s[i1] + (pad if single else 0.0), color="0.85", zorder=0,
                        label="unstable orbit" if j == 0 else None)

@@ -15,7 +15,7 @@ from ..geometry import gear_geometry
 from ..parameters import GearParameters
 from ..revolution import RevolutionSteadyState, revolution_steady_states
 from ..tooth_stiffness import ToothProperties, max_crack_depth
-from ._base import show_figure
+from ._base import RESTART_NOTE, show_figure, slider
 
 __all__ = ["crack_widget", "crack_figure"]
 
@@ -44,11 +44,8 @@ def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | No
     base = GearParameters() if base is None else base
     tooth = ToothProperties() if tooth is None else tooth
     limit = max_crack_depth(base, tooth)
-    style = {"description_width": "initial"}
-    depth = w.FloatSlider(value=0.5, min=0.0, max=0.95, step=0.05, readout_format=".0%",
-                          description="crack depth / limit", style=style, continuous_update=False)
-    mu0 = w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.02, readout_format=".2f",
-                        description="friction coefficient mu0", style=style, continuous_update=False)
+    depth = slider("crack depth / limit", 0.5, 0.0, 0.95, 0.05, ".0%", range_kind="valid")
+    mu0 = slider("friction coefficient μ0", base.mu0, 0.0, 0.3, 0.02)
     out, status = w.Output(), w.HTML()
 
     def redraw(*_: Any) -> None:
@@ -69,5 +66,5 @@ def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | No
     for c in (depth, mu0):
         c.observe(redraw, names="value")
     redraw()
-    return w.VBox([w.HBox([depth, mu0], layout=w.Layout(flex_flow="row wrap")), status, out])
+    return w.VBox([w.VBox([depth, mu0], layout=w.Layout(width="100%")), status, out, w.HTML(RESTART_NOTE)])
 

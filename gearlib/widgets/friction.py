@@ -6,7 +6,7 @@ import ipywidgets as w
 
 from ..figures.friction import friction_summary_figure
 from ..parameters import GearParameters
-from ._base import parameter_widget
+from ._base import SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["friction_widget"]
 
@@ -18,12 +18,10 @@ def friction_widget(base: GearParameters | None = None) -> w.VBox:
     the static mesh load T_g / r_bg.
     """
     base = GearParameters() if base is None else base
-    style = {"description_width": "initial"}
     controls = {
-        "mu0": w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, readout_format=".2f",
-                             description="friction coefficient mu0", style=style),
+        "mu0": slider("friction coefficient μ0", base.mu0, 0.0, 0.3, 0.01),
         "friction_torque_sign": w.ToggleButtons(value=base.friction_torque_sign,
                                                 options=["dissipative", "as-printed"],
-                                                description="sign of T_fg", style=style),
+                                                description="sign of T_fg", style=SLIDER_STYLE),
     }
     return parameter_widget(controls, friction_summary_figure, base)

@@ -30,22 +30,17 @@ from ..figures.response_views import SpectrumView, TimeResponseView
 from ..parameters import GearParameters
 from ..periodic import ParametricInstabilityError, SteadyState
 from ..studies import balance_load, friction_comparison
-from ._base import parameter_widget
+from ._base import parameter_widget, slider
 
 __all__ = ["time_response_widget", "spectra_widget"]
 
 
 def _controls(base: GearParameters) -> dict[str, w.ValueWidget]:
-    style = {"description_width": "initial"}
     return {
-        "mu0": w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, description="μ0", style=style,
-                             readout_format=".2f"),
-        "n_p_rpm": w.FloatSlider(value=base.n_p_rpm, min=300.0, max=3000.0, step=5.0,
-                                 description="pinion speed (rpm)", style=style, readout_format=".0f"),
-        "T_p": w.FloatSlider(value=base.T_p, min=5.0, max=100.0, step=1.0, description="T_p (N m)", style=style,
-                             readout_format=".0f"),
-        "zeta_mesh": w.FloatSlider(value=base.zeta_mesh, min=0.0, max=0.3, step=0.01, description="ζ mesh",
-                                   style=style, readout_format=".2f"),
+        "mu0": slider("μ0", base.mu0, 0.0, 0.3, 0.01),
+        "n_p_rpm": slider("pinion speed (rpm)", base.n_p_rpm, 300.0, 3000.0, 5.0, ".0f"),
+        "T_p": slider("T_p (N m)", base.T_p, 5.0, 100.0, 1.0, ".0f"),
+        "zeta_mesh": slider("ζ mesh", base.zeta_mesh, 0.0, 0.3, 0.01),
     }
 
 
@@ -67,8 +62,8 @@ def _steady_pair_widget(
         return draw_pair(comparison.without, comparison.with_)
 
     box = parameter_widget(_controls(base), draw, base)
-    controls, status, out = box.children
-    return w.VBox([controls, status, message, out])
+    controls, status, out, note = box.children
+    return w.VBox([controls, status, message, out, note])
 
 
 def time_response_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import math
+
 import ipywidgets as w
 from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.stiffness import mesh_stiffness_figure
 from ..parameters import GearParameters
-from ._base import parameter_widget
+from ..geometry import valid_addendum_range
+from ._base import FROM_LOG10, FROM_MM, log10_slider, parameter_widget, slider
 
 __all__ = ["stiffness_widget"]
 
@@ -20,20 +23,21 @@ _MARGINS = {"left_in": 0.98, "right_in": 0.14, "bottom_in": 1.42, "top_in": 0.62
 
 
 def stiffness_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:
-    """Sliders for the addendum ``h_a`` (m), the pair stiffness ``k_pair`` (N/m) and ``n_p_rpm``.
+    """Sliders for the addendum ``h_a`` (mm), the pair stiffness ``k_pair`` (log10 of N/m) and ``n_p_rpm``.
 
-    The addendum sets the contact ratio: outside 1 < eps < 2 (here below about h_a = 0.75 mm or above
-    1.59 mm) the model refuses the input and the widget shows its message instead of a figure.
+    The addendum sets the contact ratio; its slider spans only the addenda the model accepts with
+    ``base``'s other dimensions (1 < eps < 2, :func:`gearlib.geometry.valid_addendum_range`; here
+    0.75-1.59 mm), so no position of it is refused.
     """
     base = GearParameters() if base is None else base
-    style = {"description_width": "initial"}
+    lo, hi = valid_addendum_range(base)
+    step_mm = 0.01
+    # The model's own limits, rounded inwards to the step: every position of the slider is valid.
+    lo_mm, hi_mm = math.ceil(lo * 1e3 / step_mm + 1e-9) * step_mm, math.floor(hi * 1e3 / step_mm - 1e-9) * step_mm
     controls = {
-        "h_a": w.FloatSlider(value=base.h_a, min=0.7e-3, max=1.8e-3, step=0.01e-3, readout_format=".5f",
-                             description="addendum h_a (m)", style=style),
-        "k_pair": w.FloatLogSlider(value=base.k_pair, base=10, min=6, max=9, step=0.1, readout_format=".2e",
-                                   description="k_pair (N/m)", style=style),
-        "n_p_rpm": w.FloatSlider(value=base.n_p_rpm, min=200.0, max=4000.0, step=5.0, readout_format=".0f",
-                                 description="pinion speed n_p (rpm)", style=style),
+        "h_a": slider("addendum h_a (mm)", base.h_a * 1e3, lo_mm, hi_mm, step_mm, ".2f", range_kind="valid"),
+        "k_pair": log10_slider("k_pair (N/m)", base.k_pair, 6.0, 9.0),
+        "n_p_rpm": slider("speed n_p (rpm)", base.n_p_rpm, 200.0, 4000.0, 5.0, ".0f"),
     }
 
     @styled  # the axes are made here: their tick labels take the style's size
@@ -41,4 +45,4 @@ def stiffness_widget(base: GearParameters | None = None, n_periods: int = 3) -> 
         fig = fixed_margin_figure(_FIGSIZE, **_MARGINS)
         return mesh_stiffness_figure(p, n_periods=n_periods, ax=fig.subplots())
 
-    return parameter_widget(controls, draw, base)
+    return parameter_widget(controls, draw, base, to_parameter={"h_a": (FROM_MM, ""), "k_pair": (FROM_LOG10, "N/m")})

@@ -18,7 +18,7 @@ from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.sweep import order_plot_figure
 from ..parameters import GearParameters
 from ..sweep import resonance_speeds, speed_sweep
-from ._base import parameter_widget
+from ._base import SLIDER_LAYOUT, SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["sweep_widget"]
 
@@ -41,12 +41,10 @@ def sweep_widget(
     lo, hi = (float(v) for v in speed_range)
     if not 0.0 < lo <= hi:
         raise ValueError(f"speed_range={speed_range!r} is invalid: need 0 < min <= max (rpm)")
-    style = {"description_width": "initial"}
-    rng = w.FloatRangeSlider(value=(lo, hi), min=50.0, max=max(6000.0, hi), step=50.0, readout_format=".0f",
-                             description="speed range (rpm)", style=style, continuous_update=False,
-                             layout=w.Layout(width="420px"))
-    mu0 = w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, readout_format=".2f", description="μ0",
-                        style=style)
+    rng = w.FloatRangeSlider(value=(lo, hi), min=min(50.0, lo), max=max(6000.0, hi), step=50.0,
+                             readout_format=".0f", description="speed range (rpm)", style=SLIDER_STYLE,
+                             continuous_update=False, layout=w.Layout(**SLIDER_LAYOUT))
+    mu0 = slider("μ0", base.mu0, 0.0, 0.3, 0.01)
 
     @styled
     def draw(p: GearParameters) -> Figure:
@@ -59,11 +57,11 @@ def sweep_widget(
         return order_plot_figure(sweep, resonance_speeds(p, orders), operating_rpm=base.n_p_rpm, fig=fig)
 
     box = parameter_widget({"mu0": mu0}, draw, base)
-    controls, status, out = box.children
+    controls, status, out, note = box.children
 
     def nudge(*_: Any) -> None:
         # Re-run parameter_widget's redraw: it observes mu0 only, so announce an unchanged mu0 value.
         mu0.notify_change({"name": "value", "old": mu0.value, "new": mu0.value, "owner": mu0, "type": "change"})
 
     rng.observe(nudge, names="value")
-    return w.VBox([w.HBox([rng, *controls.children], layout=controls.layout), status, out])
+    return w.VBox([w.VBox([rng, *controls.children], layout=w.Layout(width="100%")), status, out, note])

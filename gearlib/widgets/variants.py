@@ -26,7 +26,7 @@ from ..parameters import GearParameters
 from ..periodic import ParametricInstabilityError
 from ..studies import friction_comparison
 from ..variants import VARIANTS
-from ._base import show_figure
+from ._base import RESTART_NOTE, SLIDER_LAYOUT, SLIDER_STYLE, show_figure, slider
 
 __all__ = ["linear_variants", "variant_widget"]
 
@@ -69,11 +69,10 @@ def variant_widget(base: GearParameters | None = None) -> w.VBox:
     ("derived", our model) at ``base.mu0``. Invalid input or a missing steady state shows a message.
     """
     base = GearParameters() if base is None else base
-    style = {"description_width": "initial"}
     names = linear_variants(base)
-    dropdown = w.Dropdown(options=names, value=names[0], description="variant", style=style)
-    slider = w.FloatSlider(value=base.mu0, min=0.0, max=0.3, step=0.01, description="μ0", style=style,
-                           readout_format=".2f", continuous_update=False)
+    dropdown = w.Dropdown(options=names, value=names[0], description="variant", style=SLIDER_STYLE,
+                          layout=w.Layout(**SLIDER_LAYOUT))
+    mu0 = slider("μ0", base.mu0, 0.0, 0.3, 0.01)
     description = w.HTML()
     status = w.HTML()
     out = w.Output()
@@ -81,9 +80,10 @@ def variant_widget(base: GearParameters | None = None) -> w.VBox:
     def redraw(*_: Any) -> None:
         description.value = f"<i>{VARIANTS[dropdown.value][0]}</i>"
         try:
-            fig = variant_figure(dropdown.value, slider.value, base)
+            fig = variant_figure(dropdown.value, mu0.value, base)
         except ValueError as exc:
             status.value = f"<b>Invalid input:</b> {exc}"
+            out.clear_output()
             return
         except ParametricInstabilityError as exc:
             status.value = f"<b>No steady state:</b> {exc}."
@@ -95,7 +95,8 @@ def variant_widget(base: GearParameters | None = None) -> w.VBox:
             show_figure(fig)
         plt.close(fig)
 
-    for c in (dropdown, slider):
+    for c in (dropdown, mu0):
         c.observe(redraw, names="value")
     redraw()
-    return w.VBox([w.HBox([dropdown, slider, description], layout=w.Layout(flex_flow="row wrap")), status, out])
+    return w.VBox([w.VBox([dropdown, mu0, description], layout=w.Layout(width="100%")), status, out,
+                   w.HTML(RESTART_NOTE)])
