@@ -34,6 +34,8 @@ def _parser() -> argparse.ArgumentParser:
     fg = sub.add_parser("figures", help="write every figure of the paper, as the book regenerates it")
     fg.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     fg.add_argument("--format", choices=FIGURE_FORMATS, default="svg", help="file format (default: svg)")
+    fg.add_argument("--layout", choices=("book", "slides"), default="book",
+                    help="book: the chapters' figures, a column wide; slides: 16:9, panels side by side")
     ck = sub.add_parser("crack", help="condition indicators of a pinion with a cracked tooth")
     ck.add_argument("--depth", type=float, required=True, metavar="Q", help="crack depth at the tooth root, m")
     ck.add_argument("--angle", type=float, default=45.0, metavar="DEG", help="crack angle, degrees (default 45)")
@@ -103,7 +105,7 @@ def _table(data: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _figures(out: str, fmt: str) -> int:
+def _figures(out: str, fmt: str, layout: str = "book") -> int:
     try:
         import matplotlib
     except ImportError:
@@ -114,7 +116,7 @@ def _figures(out: str, fmt: str) -> int:
     from .figures.paper_figures import write_paper_figures
 
     try:
-        paths = write_paper_figures(out, fmt)
+        paths = write_paper_figures(out, fmt, layout=layout)
     except OSError as exc:
         print(f"error: cannot write the figures into {out}: {exc}", file=sys.stderr)
         return 2
@@ -126,7 +128,7 @@ def _figures(out: str, fmt: str) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "figures":
-        return _figures(args.out, args.format)
+        return _figures(args.out, args.format, args.layout)
     try:
         params = _params(args.set)
     except ValueError as exc:

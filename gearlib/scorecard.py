@@ -231,7 +231,7 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
 def _shape_check(name: str, p: GearParameters) -> tuple[bool, str]:
     """The computed shape checks of the paper's input figures (2, 3a, 3b): (passes, what was found)."""
     from .friction import friction_factors
-    from .mesh import mesh_stiffness, pairs_in_contact, pitch_point_times
+    from .mesh import mesh_stiffness, pairs_in_contact, pitch_point_times, static_mesh_load
 
     g = gear_geometry(p)
     t = (np.arange(20000) + 0.5) * g.mesh_period / 20000
@@ -245,10 +245,14 @@ def _shape_check(name: str, p: GearParameters) -> tuple[bool, str]:
     t_p = next(x for x in pitch_point_times(p) if pairs_in_contact(x, p) == 1)
     dt = 1e-4 * g.mesh_period
     ff = friction_factors(np.array([t_p - dt, t_p + dt]), p)
-    values = ff.mu if name == "force_sign" else ff.arm_p
+    # The factors are per newton of mesh force (mu = F_f / N, a_p = T_fp / N): quoted at the static
+    # mesh load, as a force in N and a torque in N m.
+    load = static_mesh_load(p)
+    values = load * (ff.mu if name == "force_sign" else ff.arm_p)
     ok = bool(np.sign(values[0]) == -np.sign(values[1]) != 0)
-    what = "friction force" if name == "force_sign" else "friction torque"
-    return ok, f"the {what} changes sign at the pitch point ({values[0]:+.3g} before, {values[1]:+.3g} after)"
+    what, unit = ("friction force F_f", "N") if name == "force_sign" else ("pinion's friction torque T_fp", "N m")
+    return ok, (f"the {what} changes sign at the pitch point ({values[0]:+.3g} {unit} before, "
+                f"{values[1]:+.3g} {unit} after, at the static mesh load {load:.0f} N)")
 
 
 def figure_verdicts(p: GearParameters | None = None, rows: list[ScoreRow] | None = None) -> list[dict[str, Any]]:

@@ -33,6 +33,8 @@ from pathlib import Path
 import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "book" / "_ext"))
+from page_layout import plain_math  # noqa: E402  (the book's pages read math out the same way)
 RECORD = "application/papermill.record/"
 COLLAPSED = "jp-MarkdownHeadingCollapsed"  # JupyterLab's cell metadata for a folded heading
 _SPLIT = "\x00SPLIT\x00"  # marks where a rendered markdown cell is cut (before a solution heading)
@@ -184,8 +186,12 @@ def _directive(ctx: _Context, name: str, argument: str, options: dict[str, str],
 
 
 def _alt_text(caption: str, limit: int = 160) -> str:
-    """The caption as plain text (no math, no markup), cut at a word near ``limit`` characters."""
-    plain = " ".join(re.sub(r"[*_`\[\]]", "", re.sub(r"\$[^$]*\$", "", caption)).split())
+    """The caption as plain text (math read out as the book's pages do, no markup), cut at a word
+    near ``limit`` characters."""
+    with_math = re.sub(r"\$([^$]*)\$", lambda m: "\x01" + plain_math(m.group(1)) + "\x01", caption)
+    # markup outside the math goes; inside it, _ and ^ are sub- and superscripts and stay
+    parts = with_math.split("\x01")
+    plain = " ".join("".join(p if i % 2 else re.sub(r"[*_`\[\]]", "", p) for i, p in enumerate(parts)).split())
     return plain if len(plain) <= limit else plain[:limit].rsplit(" ", 1)[0] + " ..."
 
 

@@ -191,6 +191,7 @@ def build(out: Path) -> int:
     result = build_sphinx(
         src_dir, html, use_external_toc=True, noconfig=True, path_config=str(ROOT / "_config.yml"),
         confoverrides=student_overrides(config, src_dir), freshenv=True, warningiserror=True, keep_going=True,
+        tags=["student"],  # the preface's {only} student / not student passages
     )
     if isinstance(result, Exception) or result:
         print(f"student edition: the build failed{f': {result}' if isinstance(result, Exception) else ''}. It "

@@ -96,7 +96,7 @@ def test_rendering_of_roles_and_directives():
         '<div class="alert alert-block alert-info">\n\n**Learning goals**\n\nYou can\n\n* do it\n\n</div>\n')
     fig = "```{glue:figure} f\n:name: fig-a\n\nThe $x$ caption.\n```"
     out = cv.render_text(ctx, fig)
-    assert out.startswith('<p align="center"><img src="attachment:f.png" alt="Fig. 2.1: The caption."/></p>')
+    assert out.startswith('<p align="center"><img src="attachment:f.png" alt="Fig. 2.1: The x caption."/></p>')
     assert out.endswith("*Fig. 2.1.* The $x$ caption.")
     assert ctx.attachments == {"f.png": {"image/png": "iVBORw0KGgo="}}
     exercise = "```{exercise}\n:label: ex-a\n\nDo it.\n```\n\n```{solution-start} ex-a\n:class: dropdown\n```\nAnswer."
@@ -155,3 +155,12 @@ def test_every_glued_figure_is_displayed_again_where_it_was_glued():
         values, images = cv.glued_values(nbformat.read(path, as_version=4))
         code = "\n".join(c.source for c in _view(path.stem).cells if c.cell_type == "code")
         assert code.count("display(") >= len(images) > 0 or not images, path.stem
+
+
+def test_alt_text_reads_math_out_and_carries_no_latex():
+    assert cv._alt_text(r"Mesh stiffness $K_m(t)$ over $(2 - \varepsilon)\,T_m$ with $\mu_0 = 0.1$") == (
+        "Mesh stiffness K_m(t) over (2 - ε) T_m with μ_0 = 0.1")
+    for name in [p.stem for p in CHAPTERS]:
+        for cell in _view(name).cells:
+            for alt in re.findall(r'alt="([^"]*)"', cell.source):
+                assert not re.search(r"[\\{}$]", alt), (name, alt)

@@ -231,3 +231,39 @@ def test_every_kit_legend_entry_is_drawn_in_its_figure():
         plt.close(fig)
         assert labels == expected, number
         assert ("--" in styles) and ((":" in styles) == (number == "8")), (number, styles)
+
+
+@pytest.mark.parametrize("number", ["3a", "7", "9", "11"])
+def test_slide_layout_puts_the_panels_side_by_side_on_16_to_9(number):
+    import matplotlib.pyplot as plt
+
+    from gearlib.figures.paper_figures import SLIDE_SIZE_IN, _panels, draw_paper_figure
+
+    book = draw_paper_figure(number)
+    slide = draw_paper_figure(number, layout="slides")
+    try:
+        assert tuple(slide.get_size_inches()) == pytest.approx(SLIDE_SIZE_IN)
+        assert SLIDE_SIZE_IN[0] / SLIDE_SIZE_IN[1] == pytest.approx(16 / 9, rel=1e-3)
+        slide.canvas.draw()
+        boxes = [ax.get_position() for ax in _panels(slide)]
+        assert len(boxes) == len(_panels(book))
+        if len(boxes) == 2:  # one row: the panels share their height, left to right
+            assert boxes[0].y0 == pytest.approx(boxes[1].y0, abs=0.02) and boxes[0].x1 < boxes[1].x0
+        # the same curves as the book's figure, and every panel labels its own time or frequency axis
+        assert [len(ax.get_lines()) for ax in _panels(slide)] == [len(ax.get_lines()) for ax in _panels(book)]
+        assert all(ax.get_xlabel() for ax in _panels(slide))
+    finally:
+        plt.close(book)
+        plt.close(slide)
+
+
+def test_figures_command_writes_slides(tmp_path):
+    out = run("figures", "--out", str(tmp_path / "s"), "--format", "png", "--layout", "slides")
+    assert out.returncode == 0, out.stderr
+    from PIL import Image
+
+    sizes = {p.name: Image.open(p).size for p in (tmp_path / "s").glob("*.png")}
+    assert len(sizes) == 12
+    wide = [n for n, (w, h) in sizes.items() if w > 1.5 * h]
+    assert len(wide) >= 10, sizes  # all but the drawn model (equal aspect) are landscape
+    assert run("figures", "--out", str(tmp_path / "x"), "--layout", "poster").returncode == 2

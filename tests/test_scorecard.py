@@ -181,3 +181,16 @@ def test_the_stored_fit_fact_is_the_fit():
     assert fitted_modes(changed) == (1, 3)
     # A base the fit does see is refitted: the defaults' stiffness is not the fit of a lighter pinion.
     assert fitted_modes(d.replace(m_p=0.7)) == ()
+
+
+def test_friction_figure_checks_quote_a_force_in_newtons_and_a_torque_in_newton_metres():
+    from gearlib.mesh import static_mesh_load
+
+    p = GearParameters()
+    found = {f["figure"]: f["reason"] for f in figure_verdicts(p)}
+    load = static_mesh_load(p)
+    # single contact at the pitch point: F_f = +-mu0 N, T_fp = F_f rho_p(P) with rho_p(P) = r_bp tan(alpha)
+    g = gear_geometry(p)
+    assert f"{-p.mu0 * load:+.3g} N before, {p.mu0 * load:+.3g} N after" in found["3a"]
+    torque = p.mu0 * load * g.r_bp * np.tan(np.radians(p.alpha_deg))
+    assert f"{-torque:+.3g} N m before, {torque:+.3g} N m after" in found["3b"]

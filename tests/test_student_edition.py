@@ -244,3 +244,12 @@ def test_no_live_copy_and_no_link_to_one(student):
         assert [a["href"] for a in soup.select("a[href]") if "lite/" in a["href"]] == [], name
         notes += [_normal(p.get_text(" ")) for p in soup.select("p.widget-note")]
     assert notes and all("live" not in n for n in notes), notes
+
+
+def test_the_student_preface_does_not_send_readers_to_the_solutions(student, default):
+    def text(root):
+        return " ".join(_soup(_pages(root)["book/preface.html"]).get_text(" ").split())
+
+    assert "opening its solution" in text(default) and "open the solution afterwards" in text(default)
+    s = text(student)
+    assert "opening its solution" not in s and "open the solution" not in s and "This is the student edition" in s

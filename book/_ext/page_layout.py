@@ -1,7 +1,9 @@
 """Sphinx extension: what a page needs to read on a phone and with a screen reader.
 
 * Every image of a numbered figure gets its caption as alt text (myst-nb's glued figures otherwise
-  carry the hashed file name).
+  carry the hashed file name), its math read out as text (:func:`plain_math`), not as LaTeX source.
+* Every figure's image is a link to itself, full size: on a projector (1024 x 768) a tall figure
+  and its caption do not fit one screen; a click shows the figure alone, as large as the screen.
 * Every table cell gets ``data-label`` with its column's heading, which ``book/_static/book.css``
   shows in front of the cell when a narrow screen stacks the table's rows as cards.
 """
@@ -22,12 +24,54 @@ _TD = re.compile(r"<td\b")
 _TAGS = re.compile(r"<[^>]+>")
 
 
+#: LaTeX commands of the book's captions and how a screen reader should get them.
+_SYMBOLS = {
+    "varepsilon": "ε", "epsilon": "ε", "mu": "μ", "theta": "θ", "omega": "ω", "zeta": "ζ", "rho": "ρ",
+    "alpha": "α", "delta": "δ", "Delta": "Δ", "lambda": "λ", "pi": "π", "sigma": "σ", "phi": "φ",
+    "times": "×", "cdot": "·", "le": "≤", "leq": "≤", "ge": "≥", "geq": "≥", "approx": "≈", "pm": "±",
+    "infty": "∞", "to": "→", "sim": "~", "propto": "∝",
+}
+_ACCENTS = {"ddot": "\u0308", "dot": "\u0307", "hat": "\u0302", "bar": "\u0304", "tilde": "\u0303"}
+
+
+def plain_math(tex: str) -> str:
+    r"""LaTeX math as plain text: Greek letters and operators as Unicode characters, accents combined,
+    ``\frac{a}{b}`` as a/b, ``\mathrm{x}`` as x, spacing commands as spaces, braces and ``$`` dropped;
+    sub- and superscripts keep their ``_`` and ``^`` (K_m, 10^7)."""
+    s = tex.strip().strip("$")
+    s = re.sub(r"\\frac\{([^{}]*)\}\{([^{}]*)\}", r"(\1)/(\2)", s)
+    s = re.sub(r"\\(?:mathrm|text|mathit|mathbf|operatorname)\{([^{}]*)\}", r"\1", s)
+    for name, mark in _ACCENTS.items():
+        s = re.sub(rf"\\{name}\{{?\s*([A-Za-z])\}}?", lambda m, mark=mark: m.group(1) + mark, s)
+    s = re.sub(r"\\([A-Za-z]+)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), s)
+    s = re.sub(r"\\[,;:! ]", " ", s).replace("\\", "")
+    s = s.replace("{", "").replace("}", "")
+    return " ".join(s.split())
+
+
+def caption_text(node: nodes.Node) -> str:
+    """A caption's text with its math as :func:`plain_math` gives it."""
+    parts = []
+    for child in node.findall(lambda n: isinstance(n, (nodes.Text, nodes.math))):
+        if isinstance(child, nodes.math):
+            parts.append(plain_math(child.astext()))
+        elif not any(isinstance(a, nodes.math) for a in _ancestors(child)):
+            parts.append(child.astext())
+    return " ".join("".join(parts).split())
+
+
+def _ancestors(node: nodes.Node):
+    while node.parent is not None:
+        node = node.parent
+        yield node
+
+
 def figure_alt_text(app: Any, doctree: nodes.document, docname: str) -> None:
     for figure in doctree.findall(nodes.figure):
         caption = figure.next_node(nodes.caption)
         if caption is None:
             continue
-        text = " ".join(caption.astext().split())
+        text = caption_text(caption)
         for image in figure.findall(nodes.image):
             image["alt"] = text[:400]
 
@@ -46,9 +90,18 @@ def _label_cells(table: str) -> str:
     return table[:body_start] + _ROW.sub(row, table[body_start:])
 
 
+_FIGURE_IMG = re.compile(r'(<figure\b[^>]*>\s*)(<img\b[^>]*\bsrc="([^"]+)"[^>]*>)', re.S)
+
+
+def _full_size_link(m: re.Match[str]) -> str:
+    return (f'{m.group(1)}<a class="figure-full-size" href="{m.group(3)}" '
+            f'title="Open the figure full size">{m.group(2)}</a>')
+
+
 def table_labels(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
     if "body" in context:
-        context["body"] = _TABLE.sub(lambda m: _label_cells(m.group(0)), context["body"])
+        body = _TABLE.sub(lambda m: _label_cells(m.group(0)), context["body"])
+        context["body"] = _FIGURE_IMG.sub(_full_size_link, body)
 
 
 def setup(app: Any) -> dict[str, Any]:

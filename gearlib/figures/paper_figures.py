@@ -14,6 +14,10 @@ figure made shorter, the legend keeping the entries of the panels kept), with th
 labels the shared axes had left to the other panels. The figures are the book's: 3.5 in wide, text
 of at least 12 pt (``gearlib.figures._style``), so they read on a slide too.
 
+``layout="slides"`` (``--layout slides``) writes the same figures for a 16:9 slide instead of a
+book column: 13.33 x 7.5 in (a 1920 x 1080 slide at 144 dpi), the panels side by side (four in a
+2 x 2 grid), the same 12 pt text, which is then 24 px on a 1080p screen.
+
 Output is deterministic: SVG ids are salted with a fixed string and no date is written into SVG or
 PDF files, so two runs give byte-identical files.
 """
@@ -44,8 +48,14 @@ from .response import harmonic_bars_figure, spectrum_figure, time_response_figur
 from .stiffness import mesh_stiffness_figure
 
 __all__ = [
-    "PaperFigure", "PAPER_FIGURE_SET", "FORMATS", "PNG_DPI", "draw_paper_figure", "save_figure", "write_paper_figures",
+    "PaperFigure", "PAPER_FIGURE_SET", "FORMATS", "LAYOUTS", "PNG_DPI", "SLIDE_SIZE_IN", "draw_paper_figure",
+    "save_figure", "write_paper_figures",
 ]
+
+#: Layouts of the course kit: the book's column, or a 16:9 slide.
+LAYOUTS: tuple[str, ...] = ("book", "slides")
+#: Size of a slide figure, inches: 16:9, a 1920 x 1080 slide at 144 dpi.
+SLIDE_SIZE_IN = (13.333, 7.5)
 
 #: File formats :func:`write_paper_figures` writes.
 FORMATS: tuple[str, ...] = ("svg", "pdf", "png")
@@ -224,35 +234,70 @@ def _drawn_in(handle: Any, kept: list[Any]) -> bool:
     return axes is None or any(a in kept for a in axes)
 
 
-def _draw(entry: PaperFigure, studies: _Studies) -> Figure:
+def _panels(fig: Figure) -> list[Any]:
+    """The figure's grid axes (not colorbars, secondary axes or insets), top to bottom."""
+    grid = [ax for ax in fig.axes if ax.get_subplotspec() is not None and ax.get_label() != "<colorbar>"]
+    return sorted(grid, key=lambda ax: (ax.get_subplotspec().rowspan.start, ax.get_subplotspec().colspan.start))
+
+
+@styled
+def _slide_layout(fig: Figure) -> None:
+    """Re-lay ``fig`` for a 16:9 slide: its panels side by side (2 x 2 for four), every panel with its
+    own tick and axis labels, the figure :data:`SLIDE_SIZE_IN`, laid out by the constrained engine."""
+    panels = _panels(fig)
+    n = len(panels)
+    rows, cols = (2, 2) if n == 4 else (1, max(n, 1))
+    labels = [(ax.get_xlabel() or next((a.get_xlabel() for a in panels if a.get_xlabel()), "")) for ax in panels]
+    gs = fig.add_gridspec(rows, cols)
+    for i, (ax, xlabel) in enumerate(zip(panels, labels)):
+        ax.set_subplotspec(gs[i // cols, i % cols])
+        ax.tick_params(labelleft=True, labelbottom=True)
+        ax.set_xlabel(xlabel)
+    fig.set_size_inches(*SLIDE_SIZE_IN)
+    fig.set_layout_engine("constrained")
+
+
+def _draw(entry: PaperFigure, studies: _Studies, layout: str = "book") -> Figure:
     fig = entry.builder(studies)
     if entry.rows is not None:
         _keep_panels(fig, entry.rows)
+    if layout == "slides":
+        _slide_layout(fig)
     return fig
 
 
-def draw_paper_figure(number: str, params: GearParameters | None = None) -> Figure:
-    """The book's version of the paper's figure ``number`` ("1", "2", "3a", ... "11")."""
+def _check_layout(layout: str) -> None:
+    if layout not in LAYOUTS:
+        raise ValueError(f"layout={layout!r} is invalid: valid layouts are {', '.join(LAYOUTS)}")
+
+
+def draw_paper_figure(number: str, params: GearParameters | None = None, layout: str = "book") -> Figure:
+    """The book's version of the paper's figure ``number`` ("1", "2", "3a", ... "11"), laid out for
+    the book's column or a slide (``layout``, one of :data:`LAYOUTS`)."""
     if number not in _BY_NUMBER:
         raise ValueError(f"number={number!r} is invalid: the paper's figures are {', '.join(_BY_NUMBER)}")
-    return _draw(_BY_NUMBER[number], _Studies(GearParameters() if params is None else params))
+    _check_layout(layout)
+    return _draw(_BY_NUMBER[number], _Studies(GearParameters() if params is None else params), layout)
 
 
-def write_paper_figures(out_dir: str | Path, fmt: str = "svg", params: GearParameters | None = None) -> list[Path]:
+def write_paper_figures(out_dir: str | Path, fmt: str = "svg", params: GearParameters | None = None,
+                        layout: str = "book") -> list[Path]:
     """Write every figure of :data:`PAPER_FIGURE_SET` into ``out_dir`` (created if missing) as ``fmt``.
 
     Files are named ``fig<NN><letter>_<slug>.<fmt>``; returns their paths in the paper's order.
-    ``params`` defaults to ``GearParameters()``, the book's inputs. Every figure is saved by
+    ``params`` defaults to ``GearParameters()``, the book's inputs; ``layout`` is ``"book"`` (the
+    chapters' figures) or ``"slides"`` (16:9, panels side by side). Every figure is saved by
     :func:`save_figure` (cropped to its drawing, as the book's pages show them) and then closed.
     """
     if fmt not in FORMATS:
         raise ValueError(f"fmt={fmt!r} is invalid: valid formats are {', '.join(FORMATS)}")
+    _check_layout(layout)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     studies = _Studies(GearParameters() if params is None else params)
     paths = []
     for entry in PAPER_FIGURE_SET:
-        fig = _draw(entry, studies)
+        fig = _draw(entry, studies, layout)
         path = out / f"{entry.stem}.{fmt}"
         try:
             save_figure(fig, path, fmt)
