@@ -83,5 +83,6 @@ sphinx:
     mathjax_path: offline/mathjax/tex-mml-chtml.js
     nb_ipywidgets_js:
       offline/requirejs/require.js: {}
+      widget_paths.js: {}  # book/_static: where the embedder's icon fonts are (no 404s)
       offline/html-manager/embed-amd.js: {}
     nb_execution_show_tb: true

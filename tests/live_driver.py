@@ -23,9 +23,9 @@ from urllib.parse import unquote, urlparse
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
 #: The slider each live chapter's test drags, by its label (chapters without a widget have none).
-SLIDERS = {"mesh_stiffness.ipynb": "k_pair (N/m)", "friction.ipynb": "friction coefficient mu0",
+SLIDERS = {"mesh_stiffness.ipynb": "k_pair (N/m)", "friction.ipynb": "friction coefficient μ0",
            "linear_modes.ipynb": "k_by (N/m)", "time_response.ipynb": "μ0", "spectra.ipynb": "μ0",
-           "beyond.ipynb": "μ0", "gaps.ipynb": "μ0", "cracked_tooth.ipynb": "friction coefficient mu0"}
+           "beyond.ipynb": "μ0", "gaps.ipynb": "μ0", "cracked_tooth.ipynb": "friction coefficient μ0"}
 
 
 # ---- a counting static server ------------------------------------------------------------------
@@ -236,3 +236,68 @@ def move_slider(page, label, shots):
             "png_sha256": [digest(before), digest(after)], "changed": digest(before) != digest(after)}
 
 
+
+
+def _slider_box(page, label):
+    return page.locator(".jp-Notebook .widget-slider", has=page.locator(".widget-label", has_text=label)).first
+
+
+def press_arrow(page, label, key="ArrowRight"):
+    """Focus the handle of the slider labelled ``label`` (as a keyboard user would, with a click) and
+    press ``key``: the readouts before and after, and whether the widget's figure changed."""
+    box = _slider_box(page, label)
+    box.scroll_into_view_if_needed()
+    handle = box.locator(".noUi-handle").first
+    before, img = box.locator(".widget-readout").first.inner_text(), widget_img_src(page)
+    handle.click()
+    page.keyboard.press(key)
+    t0 = time.perf_counter()
+    while widget_img_src(page) == img and time.perf_counter() - t0 < 60:
+        time.sleep(0.05)
+    return {"readout": [before, box.locator(".widget-readout").first.inner_text()],
+            "figure_changed": widget_img_src(page) != img,
+            "aria_valuetext": handle.get_attribute("aria-valuetext")}
+
+
+def slider_readout(page, label):
+    return _slider_box(page, label).locator(".widget-readout").first.inner_text()
+
+
+JS_SET_SOURCE = """([prefix, source]) => {
+  const m = window.jupyterapp.shell.currentWidget.content.model;
+  for (let i = 0; i < m.cells.length; i++) {
+    const c = m.cells.get(i);
+    const s = c.sharedModel.getSource();
+    if (c.type === 'code' && s.includes(prefix)) { c.sharedModel.setSource(s.replace(prefix, source)); return i; }
+  }
+  return -1;
+}"""
+
+JS_DISPLAYED_FIGURES = """() => {
+  const m = window.jupyterapp.shell.currentWidget.content.model;
+  const out = [];
+  for (let i = 0; i < m.cells.length; i++) {
+    const c = m.cells.get(i);
+    if (c.type !== 'code') continue;
+    for (const o of c.outputs.toJSON()) if (o.data && o.data['image/png']) out.push(o.data['image/png'].slice(0, 4000));
+  }
+  return out;
+}"""
+
+
+def edit_and_run_all(page, old, new, timeout_s=600):
+    """Replace ``old`` by ``new`` in the first code cell holding it (as a student edits a cell), then
+    run all cells again and wait until the kernel is done. Returns the edited cell's index."""
+    index = page.evaluate(JS_SET_SOURCE, [old, new])
+    if index < 0:
+        raise ValueError(f"no code cell holds {old!r}")
+    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    time.sleep(1.0)
+    done = lambda s: s["kernel"] == "idle" and all(c["state"] != "running" for c in s["cells"])  # noqa: E731
+    wait_state(page, done, timeout_s, "run all after the edit")
+    return index
+
+
+def displayed_figures(page):
+    """The PNG figures the cells displayed (their first 4000 base64 characters), in cell order."""
+    return page.evaluate(JS_DISPLAYED_FIGURES)

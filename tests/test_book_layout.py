@@ -88,3 +88,54 @@ def test_figure_text_at_least_body_text(measured):
     offenders = probe.figure_text_offenders(measured, min_pt, dpi)
     if offenders:
         pytest.fail(probe.figure_text_report(measured, offenders, min_pt, source), pytrace=False)
+
+
+# --- a projector (1024 x 768) -------------------------------------------------------------------
+PROJECTOR = (1024, 768)
+JS_FIGURES_ON_A_PROJECTOR = """() => [...document.querySelectorAll('article.bd-article figure')].map(f => {
+  const img = f.querySelector('img');
+  if (!img) return null;
+  const r = f.getBoundingClientRect();
+  const link = img.closest('a.figure-full-size');
+  return {alt: (img.alt || '').slice(0, 60), height: r.height,
+          link: link ? link.href : null, src: img.src, natural: [img.naturalWidth, img.naturalHeight]};
+}).filter(x => x)"""
+
+
+@pytest.mark.parametrize("docname", PAGES, ids=[d.rsplit("/", 1)[-1] for d in PAGES])
+def test_every_figure_fits_a_projector_screen_or_opens_full_size(browser, docname):
+    """On a 1024 x 768 projector a figure and its caption fit one screen, or a click on the figure
+    opens it full size (its image alone, which the browser fits to the screen)."""
+    context, page, _ = probe.open_page(browser, docname, *PROJECTOR)
+    try:
+        figures = page.evaluate(JS_FIGURES_ON_A_PROJECTOR)
+    finally:
+        context.close()
+    bad = [f for f in figures if f["height"] > PROJECTOR[1] and f["link"] != f["src"]]
+    assert not bad, [(f["alt"], round(f["height"])) for f in bad]
+    assert all(f["link"] == f["src"] for f in figures), "every figure opens full size"
+
+
+def test_the_scorecard_is_compact_on_a_phone_until_asked(browser):
+    """On a 400 px phone the scorecard's tables hide their reasons (one short card per row); the
+    button shows them, and the page grows by them."""
+    context, page, _ = probe.open_page(browser, "book/scorecard", 400)
+    try:
+        height = lambda: page.evaluate("() => document.querySelector('article.bd-article').scrollHeight")  # noqa: E731
+        reasons = lambda: page.evaluate(  # noqa: E731
+            "() => [...document.querySelectorAll('td[data-label=\"reason\"]')].filter(td => td.offsetParent).length")
+        compact, shown = height(), reasons()
+        button = page.locator("button.table-compact-toggle")
+        assert button.count() == 1 and button.is_visible() and shown == 0
+        button.click()
+        assert reasons() > 20 and height() > 1.3 * compact and button.get_attribute("aria-pressed") == "true"
+    finally:
+        context.close()
+    # on a laptop nothing is hidden and there is no button
+    context, page, _ = probe.open_page(browser, "book/scorecard", 1280)
+    try:
+        assert not page.locator("button.table-compact-toggle").is_visible()
+        assert page.evaluate("() => [...document.querySelectorAll('td[data-label=\"reason\"]')]"
+                             ".every(td => td.offsetParent)")
+    finally:
+        context.close()

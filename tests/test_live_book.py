@@ -74,3 +74,24 @@ def test_every_chapter_with_a_widget_has_a_slider_to_drag():
     with_widgets = {p.name for p in (ROOT / "book").glob("*.ipynb")
                     if "widget-view" in "".join(str(c.get("outputs", "")) for c in nbformat.read(p, 4).cells)}
     assert with_widgets == set(live.SLIDERS)
+
+
+def test_a_students_edit_reaches_the_figures_and_the_widget_and_the_arrow_keys_move_a_slider(site, browser_page):
+    """The spectra chapter live: after Run All with the book's p, change p to mu0 = 0.3 in its first
+    cell and run all again. The figures the cells display are redrawn for it (not the stored ones),
+    the widget starts from it, and a focused slider moves with the arrow keys and redraws."""
+    page, chapter = browser_page, "spectra.ipynb"
+    result = live.run_notebook(page, site, chapter, timeout_s=600)
+    assert result["errors"] == [] and result["stderr"] == [], result  # no font-cache message either
+    before = live.displayed_figures(page)
+    assert before, "Run All displays the chapter's figures"
+    assert live.slider_readout(page, "μ0") == "0.10"
+    live.edit_and_run_all(page, "p = GearParameters()", "p = GearParameters(mu0=0.3)")
+    after = live.displayed_figures(page)
+    # every figure is redrawn; those that show friction (all but the frictionless reference) change
+    assert len(after) == len(before) and sum(a != b for a, b in zip(after, before)) >= len(before) // 2, "figures follow p"
+    assert live.slider_readout(page, "μ0") == "0.30", "the widget starts from p"
+    arrow = live.press_arrow(page, "μ0")
+    assert arrow["readout"] == ["0.30", "0.31"] and arrow["figure_changed"], arrow
+    assert arrow["aria_valuetext"] == "0.31"  # a screen reader hears the value shown
+    assert page.off_site == []

@@ -2,6 +2,10 @@
 
 * Every image of a numbered figure gets its caption as alt text (myst-nb's glued figures otherwise
   carry the hashed file name), its math read out as text (:func:`plain_math`), not as LaTeX source.
+* Tables with a column of explanations (the scorecard's "reason", "the paper says", "found here")
+  read compactly on a phone: those columns are hidden and the numbers of a row share one line,
+  behind a button that shows everything (``book/_static/book.css``); one card per row stays a few
+  lines instead of a screen.
 * Every figure's image is a link to itself, full size: on a projector (1024 x 768) a tall figure
   and its caption do not fit one screen; a click shows the figure alone, as large as the screen.
 * Every table cell gets ``data-label`` with its column's heading, which ``book/_static/book.css``
@@ -98,14 +102,50 @@ def _full_size_link(m: re.Match[str]) -> str:
             f'title="Open the figure full size">{m.group(2)}</a>')
 
 
+#: Columns that explain rather than quantify: hidden in the compact (phone) view of a table.
+EXPLANATION_COLUMNS = ("reason", "the paper says", "found here")
+_COMPACT_TOGGLE = (
+    '<button type="button" class="table-compact-toggle" aria-pressed="false" '
+    "onclick=\"const a = this.closest('article'); const full = a.classList.toggle('tables-full'); "
+    "this.setAttribute('aria-pressed', String(full)); "
+    "this.textContent = full ? 'Show the tables compactly' : 'Show the reasons in the tables';\">"
+    "Show the reasons in the tables</button>"
+)
+
+
+def _has_explanations(table: str) -> bool:
+    head = _HEAD.search(table)
+    return head is not None and any(
+        " ".join(html.unescape(_TAGS.sub("", h)).split()).lower() in EXPLANATION_COLUMNS for h in _TH.findall(head.group(1)))
+
+
 def table_labels(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
     if "body" in context:
         body = _TABLE.sub(lambda m: _label_cells(m.group(0)), context["body"])
+        first = next((m for m in _TABLE.finditer(body) if _has_explanations(m.group(0))), None)
+        if first is not None:  # one button for the page, before its first such table
+            body = body[: first.start()] + _COMPACT_TOGGLE + body[first.start():]
         context["body"] = _FIGURE_IMG.sub(_full_size_link, body)
+
+
+def drop_thebe(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:
+    """Leave out sphinx-thebe's scripts (Jupyter Book loads the extension even with thebe off, as
+    here): its inline configuration reached every page twice, and the second ``const THEBE_JS_URL``
+    threw "Identifier 'THEBE_JS_URL' has already been declared" on every page."""
+    files = context.get("script_files")
+    if files:
+        context["script_files"] = [js for js in files if not _is_thebe(js)]
+
+
+def _is_thebe(js: Any) -> bool:
+    name = str(getattr(js, "filename", js) or "")
+    body = str(getattr(js, "attributes", {}).get("body", ""))
+    return name.endswith("sphinx-thebe.js") or "thebe" in name.split("/")[-1] or "THEBE_JS_URL" in body
 
 
 def setup(app: Any) -> dict[str, Any]:
     app.connect("doctree-resolved", figure_alt_text)
     app.connect("html-page-context", table_labels)
+    app.connect("html-page-context", drop_thebe, priority=900)  # after sphinx-thebe has added them
     app.add_css_file("book.css")
     return {"parallel_read_safe": True, "parallel_write_safe": True}
