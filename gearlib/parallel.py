@@ -1,7 +1,7 @@
 """The independent points of a parameter study, run on any :class:`concurrent.futures.Executor`.
 
 Every study of gearlib (speed sweeps, stability maps, stiffness and identification scans, the damping
-study, crack-depth sweeps) takes ``executor=None`` and runs serially by default. Pass a
+study, the friction-variant study, crack-depth sweeps) takes ``executor=None`` and runs serially by default. Pass a
 ``concurrent.futures.ProcessPoolExecutor`` to use the cores of a laptop, or a Dask cluster's executor
 (``distributed.Client(...).get_executor()``) to use a cluster: the study hands its points to
 ``executor.map`` and assembles the results in order, so the result is the same whichever runs it.

@@ -8,11 +8,12 @@ them all with and without friction and reports which of the paper's numbers move
 
 from __future__ import annotations
 
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any
 
-
 from .paper import FRICTION_PEAK_FACTOR, PAPER
+from .parallel import map_points
 from .parameters import GearParameters
 from .studies import FrictionComparison, Response, friction_comparison
 
@@ -87,16 +88,21 @@ def _summary(result: Response) -> dict[str, Any]:
     }
 
 
+def _variant(p: GearParameters, name: str) -> VariantResult:
+    desc, changes = VARIANTS[name]
+    return VariantResult(name, desc, friction_comparison(p.replace(**changes)))
+
+
 def friction_variant_study(
-    p: GearParameters | None = None, names: tuple[str, ...] | None = None
+    p: GearParameters | None = None, names: tuple[str, ...] | None = None, *, executor: Executor | None = None,
 ) -> list[VariantResult]:
-    """:func:`~gearlib.studies.friction_comparison` of each variant (default: all of :data:`VARIANTS`)."""
+    """:func:`~gearlib.studies.friction_comparison` of each variant (default: all of :data:`VARIANTS`).
+
+    ``executor``: see :mod:`gearlib.parallel` (serial by default; the two nonlinear variants are
+    time integrations and take most of the time, so two workers nearly halve it)."""
     p = GearParameters() if p is None else p
     names = tuple(VARIANTS) if names is None else names
-    out = []
     for name in names:
         if name not in VARIANTS:
             raise ValueError(f"unknown variant {name!r}: valid names are {', '.join(VARIANTS)}")
-        desc, changes = VARIANTS[name]
-        out.append(VariantResult(name, desc, friction_comparison(p.replace(**changes))))
-    return out
+    return map_points(_variant, [p] * len(names), list(names), executor=executor)

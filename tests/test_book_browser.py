@@ -206,11 +206,14 @@ def test_every_figure_has_its_caption_as_alt_text(docname):
     """A numbered figure's image tells a screen reader what it shows (book/_ext/page_layout.py)."""
     source, _ = rendered(docname)
     def words(text: str) -> list[str]:
-        return re.sub(r"[^a-z0-9]+", " ", text.lower()).split()
+        # Words of two or more letters: the math of an alt text is read out as text (K_m, ÿ_p), that of
+        # the caption is typeset; their single-letter symbols and subscripts are left out of both.
+        return [w for w in re.sub(r"[^a-z0-9]+", " ", text.lower()).split() if len(w) > 1]
 
     missing = []
     for figure in main_content(source).find_all("figure"):
-        caption = words(figure.find("figcaption").get_text(" ")) if figure.find("figcaption") else []
+        text = figure.find("figcaption").get_text(" ") if figure.find("figcaption") else ""
+        caption = words(re.sub(r"\\\(.*?\\\)", " ", text))  # the caption's math (\( ... \)) is not words
         for img in figure.find_all("img"):
             alt = img.get("alt", "")
             lead = words(alt)[:4]
@@ -297,3 +300,12 @@ def test_chapter_views_number_figures_equations_and_exercises_as_the_book_does()
     assert found["figures"] == numbering.figures and len(numbering.figures) >= 20
     assert found["equations"] == numbering.equations and len(numbering.equations) >= 40
     assert found["exercises"] == numbering.exercises and len(numbering.exercises) >= 20
+
+
+@pytest.mark.parametrize("docname", PAGES)
+def test_no_alt_text_carries_latex(docname):
+    """Math in an alt text is read out as text (book/_ext/page_layout.plain_math), never LaTeX source."""
+    source, _ = rendered(docname)
+    raw = [img.get("alt", "")[:80] for img in main_content(source).find_all("img")
+           if re.search(r"[\\{}$]", img.get("alt", ""))]
+    assert raw == []

@@ -11,6 +11,7 @@ from gearlib.identification import identification_study
 from gearlib.parallel import map_points
 from gearlib.studies import bearing_stiffness_scan, damping_study
 from gearlib.sweep import speed_sweep, stability_map
+from gearlib.variants import friction_variant_study
 
 P = GearParameters()
 
@@ -37,6 +38,7 @@ def _studies(executor):
     ident = identification_study(P, np.logspace(7, 9, 3), np.logspace(7, 9, 2), executor=executor)
     damping = damping_study(P, [0.05, 0.1], executor=executor)
     crack = crack_depth_sweep(P, [0.0, 1e-3], [0.0, 0.1], executor=executor)
+    variants = friction_variant_study(P, ("derived", "printed-sign", "full-load"), executor=executor)
     return {
         "sweep y": sweep.amplitudes["y_p"], "sweep x": sweep.amplitudes["x_p"], "sweep rho": sweep.spectral_radius,
         "stability": smap.spectral_radius,
@@ -45,6 +47,7 @@ def _studies(executor):
         "damping": np.array([damping.peaks(f) for f in damping.forms]),
         "crack fm4": crack.values("fm4"), "crack sidebands": crack.values("sideband_index"),
         "crack acceleration": np.array([[s.acceleration for s in row] for row in crack.states]),
+        "variants": np.array([[r.with_["y"], r.with_["x"], r.without["y"]] for r in variants]),
     }
 
 

@@ -43,7 +43,7 @@ def test_parameter_widget_shows_errors_instead_of_raising(monkeypatch):
 def test_slider_widens_its_range_for_a_value_outside_it_instead_of_clamping():
     s = base.slider("μ0", 0.5, 0.0, 0.3, 0.01)
     assert (s.min, s.max, s.value) == (0.0, 0.5, 0.5)
-    assert s.layout.width == "100%" and not s.continuous_update
+    assert s.layout.width == "auto" and s.layout.max_width == "48em" and not s.continuous_update
     with pytest.raises(ValueError, match="out of range"):
         base.slider("crack depth / limit", 1.2, 0.0, 0.95, 0.05, range_kind="valid")
 

@@ -8,3 +8,21 @@
   var dir = script.src.replace(/requirejs\/require\.js.*$/, "html-manager");
   window.require.config({ paths: { "@jupyter-widgets/html-manager/dist": dir } });
 })();
+
+/* The embedder typesets widget labels through MathJax 2's MathJax.Hub.Queue; the book loads
+ * MathJax 3, which has no Hub, so every widget threw "Cannot read properties of undefined (reading
+ * 'Queue')". A Hub whose Queue typesets with MathJax 3 (deferred, so loaded before this runs). */
+document.addEventListener("DOMContentLoaded", function () {
+  var mj = window.MathJax;
+  if (!mj || mj.Hub || typeof mj.typesetPromise !== "function") { return; }
+  mj.Hub = {
+    Queue: function () {
+      var elements = [];
+      for (var i = 0; i < arguments.length; i++) {
+        var job = arguments[i];
+        if (Array.isArray(job) && job[0] === "Typeset" && job[2]) { elements.push(job[2]); }
+      }
+      return elements.length ? mj.typesetPromise(elements) : undefined;
+    },
+  };
+});

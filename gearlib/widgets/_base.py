@@ -29,10 +29,12 @@ def show_figure(fig: Figure) -> None:
     display(Image(data=buf.getvalue(), format="png"))
 
 
-#: Every slider spans the column (at most 48 em of the widgets' 13 px font, so that a wide screen
-#: does not make it a ribbon), with a fixed description width: the track keeps ~170 px on a phone's
-#: 368 px column and ~420 px on a desktop's 688 px one, so one step is a few pixels, not a fraction.
-SLIDER_LAYOUT = {"width": "100%", "max_width": "48em"}
+#: Every slider spans the column (width auto: the widgets' flex column stretches it, less its 2 px
+#: margins, which a width of 100 % would push past the column), at most 48 em of the widgets' 13 px
+#: font so that a wide screen does not make it a ribbon, with a fixed description width: the track
+#: keeps ~170 px on a phone's 368 px column and ~420 px on a desktop's 688 px one, so one step is a
+#: few pixels, not a fraction of one.
+SLIDER_LAYOUT = {"width": "auto", "max_width": "48em"}
 SLIDER_STYLE = {"description_width": "11em"}
 #: Under every widget: what to do when the sliders stop answering (the kernel was restarted).
 RESTART_NOTE = ("<small>Each change recomputes in the running Python kernel. If moving a control changes "
@@ -139,5 +141,5 @@ def parameter_widget(
         c.continuous_update = False
         c.observe(redraw, names="value")
     redraw()
-    rows = [w.VBox(list(controls.values()), layout=w.Layout(width="100%"))] + ([values] if transforms else [])
+    rows = [w.VBox(list(controls.values()), layout=w.Layout(width="auto"))] + ([values] if transforms else [])
     return w.VBox([w.VBox(rows), status, out, w.HTML(RESTART_NOTE)])

@@ -66,5 +66,5 @@ def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | No
     for c in (depth, mu0):
         c.observe(redraw, names="value")
     redraw()
-    return w.VBox([w.VBox([depth, mu0], layout=w.Layout(width="100%")), status, out, w.HTML(RESTART_NOTE)])
+    return w.VBox([w.VBox([depth, mu0], layout=w.Layout(width="auto")), status, out, w.HTML(RESTART_NOTE)])
 

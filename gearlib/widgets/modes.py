@@ -29,7 +29,7 @@ def modes_widget(base: GearParameters | None = None, quantity: Quantity = "accel
         "k_by": log10_slider("k_by (N/m)", base.k_by, 7.0, 9.5),
         "k_bx": log10_slider("k_bx (N/m)", base.k_bx, 7.0, 9.5),
         "zeta_mesh": slider("mesh damping ratio ζ", base.zeta_mesh, 0.0, 0.5, 0.01),
-        "zeta_bearing": slider("bearing damping ratio", base.zeta_bearing, 0.0, 0.3, 0.01),
+        "zeta_bearing": slider("ζ bearings", base.zeta_bearing, 0.0, 0.3, 0.01),
         "damping_form": w.ToggleButtons(value=base.damping_form, options=["equivalent-mass", "as-printed"],
                                         description="C_m form", style=SLIDER_STYLE),
     }

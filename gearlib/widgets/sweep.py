@@ -64,4 +64,4 @@ def sweep_widget(
         mu0.notify_change({"name": "value", "old": mu0.value, "new": mu0.value, "owner": mu0, "type": "change"})
 
     rng.observe(nudge, names="value")
-    return w.VBox([w.VBox([rng, *controls.children], layout=w.Layout(width="100%")), status, out, note])
+    return w.VBox([w.VBox([rng, *controls.children], layout=w.Layout(width="auto")), status, out, note])

@@ -98,5 +98,5 @@ def variant_widget(base: GearParameters | None = None) -> w.VBox:
     for c in (dropdown, mu0):
         c.observe(redraw, names="value")
     redraw()
-    return w.VBox([w.VBox([dropdown, mu0, description], layout=w.Layout(width="100%")), status, out,
+    return w.VBox([w.VBox([dropdown, mu0, description], layout=w.Layout(width="auto")), status, out,
                    w.HTML(RESTART_NOTE)])
