@@ -8,10 +8,13 @@ context (cold cache; only 127.0.0.1 reachable), from opening the chapter's live 
 * time from releasing a slider to the widget's new figure;
 * bytes the reader downloads, and the site's size on disk.
 
-Targets (issue "Live wherever a reader opens it"): first widget figure <= 30 s, slider <= 1 s,
-download <= 80 MB. Usage::
+Targets (issue "Derive once, start in a second"): kernel usable <= 10 s, first widget figure
+<= 15 s, "Run all" done <= 30 s, slider <= 0.5 s, site <= 60 MB. ``--warm``: each chapter is opened
+twice in one browser context and the second visit is timed (the browser's HTTP cache holds what
+the first downloaded; the context is not routed, so that the cache works, and the host resolver
+reaches 127.0.0.1 only). ``--all``: every chapter of the book. Usage::
 
-    .venv/bin/python benchmarks/bench_live.py [CHAPTER.ipynb ...]      # needs `make lite`
+    .venv/bin/python benchmarks/bench_live.py [--warm] [--all | CHAPTER.ipynb ...]   # needs `make lite`
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ sys.path.insert(0, str(ROOT))
 from tests import live_driver as live  # noqa: E402
 
 
-def main(chapters: list[str]) -> None:
+def main(chapters: list[str], warm: bool = False) -> None:
     from playwright.sync_api import sync_playwright
 
     html = ROOT / "_build" / "html"
@@ -41,16 +44,23 @@ def main(chapters: list[str]) -> None:
         for chapter in chapters:
             context = browser.new_context(viewport={"width": 1400, "height": 1000})  # cold cache
             off_site: list[str] = []
-            context.route("**/*", lambda r: (off_site.append(r.request.url), r.abort())
-                          if urlparse(r.request.url).hostname != "127.0.0.1" else r.continue_())
+            if warm:  # the first visit fills the cache; the host resolver keeps it on 127.0.0.1
+                page = context.new_page()
+                page.on("request", lambda r: urlparse(r.url).hostname not in ("127.0.0.1", None)
+                        and off_site.append(r.url))
+                live.run_notebook(page, base, chapter, timeout_s=900)
+                page.close()
+            else:
+                context.route("**/*", lambda r: (off_site.append(r.request.url), r.abort())
+                              if urlparse(r.request.url).hostname != "127.0.0.1" else r.continue_())
             page = context.new_page()
             r = live.run_notebook(page, base, chapter, timeout_s=900, slider=live.SLIDERS.get(chapter))
             rows.append((chapter, r, len(off_site)))
             context.close()
         browser.close()
     httpd.shutdown()
-    print(f"# live book, {time.strftime('%Y-%m-%d')}, {platform.machine()}, {platform.python_version()} "
-          f"(benchmark process); site on disk {site_mb:.0f} MB")
+    print(f"# live book, {time.strftime('%Y-%m-%d')}, {'warm' if warm else 'cold'} cache, {platform.machine()}, "
+          f"{platform.python_version()} (benchmark process); site on disk {site_mb:.0f} MB")
     print("| chapter | kernel ready (s) | first widget figure (s) | all cells run (s) | slider -> new figure (s) "
           "| downloaded (MB) | off-site requests |")
     print("|---|---|---|---|---|---|---|")
@@ -61,4 +71,9 @@ def main(chapters: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"])
+    args = sys.argv[1:]
+    warm = "--warm" in args
+    names = [a for a in args if not a.startswith("--")]
+    if "--all" in args:
+        names = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
+    main(names or ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"], warm=warm)
