@@ -324,7 +324,7 @@ def view(path: Path, numbering: Numbering, bib: dict[str, tuple[str, str]]) -> n
             if {"remove-input", "hide-input", "remove-cell"} & set(tags):
                 c.metadata.setdefault("jupyter", {})["source_hidden"] = True
         out.cells.append(c)
-    out.cells[1:1] = _opening_cells()  # after the title cell
+    out.cells[1:1] = _opening_cells(path.stem)  # after the title cell
     for i, cell in enumerate(out.cells):
         cell["id"] = f"{path.stem}-view-{i:03d}"
     return out
@@ -343,11 +343,19 @@ def _widget_placeholder(output: nbformat.NotebookNode) -> nbformat.NotebookNode:
 
 
 #: The hidden first code cell of every view: Matplotlib's one-time font-cache message (a warning on
-#: stderr, shown as a red box as the first output of every live chapter) is not for the reader.
+#: stderr, shown as a red box as the first output of every live chapter) is not for the reader; in
+#: the live version, a link back to the chapter's page of the book (its address is known only in the
+#: browser: the live site is served beside the book, at .../lite/).
 SETUP_SOURCE = ("# Setup of this copy of the chapter, nothing of the model: keep Matplotlib's one-time\n"
-                "# \"building the font cache\" message out of the outputs.\n"
-                "import logging\n\n"
-                "logging.getLogger(\"matplotlib.font_manager\").setLevel(logging.ERROR)")
+                "# \"building the font cache\" message out of the outputs; live, a link back to the book.\n"
+                "import logging\n"
+                "import sys\n\n"
+                "logging.getLogger(\"matplotlib.font_manager\").setLevel(logging.ERROR)\n"
+                "if sys.platform == \"emscripten\":  # in the browser (JupyterLite)\n"
+                "    import js\n"
+                "    from IPython.display import HTML, display\n\n"
+                "    book = str(js.location.href).split(\"/lite/\")[0]\n"
+                "    display(HTML(f'<a href=\"{book}/book/{CHAPTER}.html\">Back to this chapter in the book</a>'))")
 #: The first markdown cell of every view: where its numbers come from, what to run, how to get back.
 OPENING_NOTE = (
     '<div class="alert alert-block alert-success">\n\n'
@@ -356,13 +364,14 @@ OPENING_NOTE = (
     "defaults (`p = GearParameters()`); change a parameter in a code cell and run it, and your result "
     "appears under the cell (the text keeps the book's values). A cell uses what the cells above it "
     "defined: after a kernel restart, run those first (*Run ▸ Run All Above Selected Cell*). "
-    "Your edits are kept (in this browser, or in `workspace/` with `make lab`); the book's page of "
-    "this chapter (your browser's *Back* button) has a link to start over from the original.\n\n</div>"
+    "Your edits are kept (in this browser, or in `workspace/` with `make lab`). Live, the first cell "
+    "links back to this chapter in the book (so does your browser's *Back* button), whose page has a "
+    "link to start over from the original.\n\n</div>"
 )
 
 
-def _opening_cells() -> list[nbformat.NotebookNode]:
-    setup = nbformat.v4.new_code_cell(SETUP_SOURCE)
+def _opening_cells(chapter: str) -> list[nbformat.NotebookNode]:
+    setup = nbformat.v4.new_code_cell(SETUP_SOURCE.replace("{CHAPTER}", chapter))
     setup.metadata["jupyter"] = {"source_hidden": True}
     setup.metadata["tags"] = ["view-setup"]
     return [nbformat.v4.new_markdown_cell(OPENING_NOTE), setup]

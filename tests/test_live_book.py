@@ -83,6 +83,8 @@ def test_a_students_edit_reaches_the_figures_and_the_widget_and_the_arrow_keys_m
     page, chapter = browser_page, "spectra.ipynb"
     result = live.run_notebook(page, site, chapter, timeout_s=600)
     assert result["errors"] == [] and result["stderr"] == [], result  # no font-cache message either
+    back = page.locator(".jp-OutputArea a", has_text="Back to this chapter in the book").first
+    assert back.get_attribute("href").endswith("/book/spectra.html")
     before = live.displayed_figures(page)
     assert before, "Run All displays the chapter's figures"
     assert live.slider_readout(page, "μ0") == "0.10"
