@@ -34,7 +34,7 @@ import nbformat
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "book" / "_ext"))
-from page_layout import plain_math  # noqa: E402  (the book's pages read math out the same way)
+from math_text import plain_math  # noqa: E402  (the book's pages read math out the same way)
 RECORD = "application/papermill.record/"
 COLLAPSED = "jp-MarkdownHeadingCollapsed"  # JupyterLab's cell metadata for a folded heading
 _SPLIT = "\x00SPLIT\x00"  # marks where a rendered markdown cell is cut (before a solution heading)
