@@ -40,7 +40,7 @@ def _banner(pagename: str) -> str:
     return (
         '<div class="admonition tip live-link"><p class="admonition-title">Run this chapter</p>'
         f'<p><a class="reference external" href="{url}">Run this chapter live in your browser</a>'
-        " &mdash; no installation, nothing leaves your computer; the first start takes about half a minute "
+        " &mdash; no installation, nothing leaves your computer; the first start takes up to a minute or two "
         "(the page must be served over http: <code>make serve</code>). Your edits are kept in this browser; "
         f'<a class="reference external live-start-over" href="{url}" onclick="{start_over}">'
         "start over from the original</a> deletes them and opens the chapter as the book has it. "
