@@ -209,7 +209,7 @@ def move_slider(page, label, shots):
       }
     }""")
     page.wait_for_timeout(500)
-    box = page.locator(".jp-Notebook .widget-slider", has=page.locator(".widget-label", has_text=label)).first
+    box = _slider_box(page, label)
     box.scroll_into_view_if_needed()
     handle = box.locator(".noUi-handle").first
     readout_before = box.locator(".widget-readout").first.inner_text()

@@ -117,7 +117,7 @@ def drop_thebe(app: Any, pagename: str, templatename: str, context: dict, doctre
 def _is_thebe(js: Any) -> bool:
     name = str(getattr(js, "filename", js) or "")
     body = str(getattr(js, "attributes", {}).get("body", ""))
-    return name.endswith("sphinx-thebe.js") or "thebe" in name.split("/")[-1] or "THEBE_JS_URL" in body
+    return "thebe" in name.split("/")[-1] or "THEBE_JS_URL" in body  # sphinx-thebe.js, its inline config
 
 
 def setup(app: Any) -> dict[str, Any]:
