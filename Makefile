@@ -139,10 +139,10 @@ notebooks: $(STAMP)
 placeholders: $(STAMP)
 	$(PY) scripts/placeholder_chapters.py
 
-# Regenerate gearlib/_derived.py, the numeric form of the SymPy derivation (gearlib.codegen), after a
-# change to gearlib/equations.py; tests/test_derived_cache.py fails until it is current.
+# Regenerate gearlib/model/_derived.py, the numeric form of the SymPy derivation (gearlib.model.codegen), after a
+# change to gearlib/model/equations.py; tests/test_derived_cache.py fails until it is current.
 derived: $(STAMP)
-	$(PY) -m gearlib.codegen
+	$(PY) -m gearlib.model.codegen
 
 scorecard: $(STAMP)
 	$(PY) -m gearlib scorecard

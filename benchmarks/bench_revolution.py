@@ -1,4 +1,4 @@
-"""Cost of the steady state over one pinion revolution (gearlib.revolution) against the mesh-period one.
+"""Cost of the steady state over one pinion revolution (gearlib.solvers.revolution) against the mesh-period one.
 
 Run: ``.venv/bin/python benchmarks/bench_revolution.py [--repeats N]``. Times are medians of N runs
 (default 20) in one process, after a warm-up that runs the SymPy derivation; ratios are to the
@@ -26,7 +26,7 @@ repeats = 40 (sweeps: 10), load average 5.0
 | 20 cracked meshes, shared cache (total) | 0.4035 | 103.9x | - |
 | 20 cracked meshes, no sharing (total) | 0.6788 | 174.7x | - |
 
-A second run, once the book's cracked-tooth model (``gearlib.cracked_tooth``: potential-energy
+A second run, once the book's cracked-tooth model (``gearlib.studies.cracked_tooth``: potential-energy
 tooth-pair stiffness with a root crack, stiffness-proportional load sharing) was added, load average 0.7,
 ``--repeats 20``:
 
@@ -72,8 +72,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 from gearlib import GearParameters, gear_geometry  # noqa: E402
-from gearlib.periodic import periodic_steady_state  # noqa: E402
-from gearlib.revolution import (  # noqa: E402
+from gearlib.solvers.periodic import periodic_steady_state  # noqa: E402
+from gearlib.solvers.revolution import (  # noqa: E402
     PeriodClass,
     PropagatorCache,
     RevolutionMesh,
@@ -152,12 +152,12 @@ def main() -> None:
                  "-"))
     rows.append(("20 cracked meshes, no sharing (total)",
                  timed(lambda: [revolution_steady_state(m) for m in meshes], n_sweep), "-"))
-    # The book's cracked tooth (gearlib.cracked_tooth): potential-energy stiffness, a root crack; one
+    # The book's cracked tooth (gearlib.studies.cracked_tooth): potential-energy stiffness, a root crack; one
     # new depth (its two cracked classes built and solved; the healthy class cached), and the 20-depth
     # sweep of the chapter at one friction coefficient, indicators included.
-    from gearlib.cracked_tooth import crack_depth_sweep
-    from gearlib.cracked_tooth import cracked_mesh as tooth_crack
-    from gearlib.tooth_stiffness import ToothProperties, max_crack_depth
+    from gearlib.studies.cracked_tooth import crack_depth_sweep
+    from gearlib.studies.cracked_tooth import cracked_mesh as tooth_crack
+    from gearlib.model.tooth_stiffness import ToothProperties, max_crack_depth
 
     q_max = max_crack_depth(p, ToothProperties())
     revolution_steady_state(tooth_crack(p, 0.3 * q_max).mesh)

@@ -47,7 +47,7 @@ import sys, time
 from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 from gearlib import GearParameters
-from gearlib.sweep import speed_sweep
+from gearlib.studies.sweep import speed_sweep
 speeds = np.linspace(600.0, 3000.0, 64)
 p = GearParameters()
 speed_sweep(p, speeds[:2])

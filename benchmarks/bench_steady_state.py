@@ -3,8 +3,8 @@
 For the default parameters, with and without friction, the steady-state harmonics of the pinion's
 accelerations (y_p, x_p, theta_p at 1-3 x GMF) are computed three ways:
 
-* ``periodic``: gearlib.periodic.periodic_steady_state (Floquet / monodromy, one mesh period);
-* ``LSODA`` and ``Radau``: gearlib.simulation.simulate over 0.5 s from the static equilibrium,
+* ``periodic``: gearlib.solvers.periodic.periodic_steady_state (Floquet / monodromy, one mesh period);
+* ``LSODA`` and ``Radau``: gearlib.solvers.simulation.simulate over 0.5 s from the static equilibrium,
   restarted at every switching instant, harmonics from the last 20 mesh periods.
 
 Each integrator runs at the loosest tolerance (from a ladder) whose harmonics agree with the exact
@@ -29,10 +29,10 @@ import tracemalloc
 import numpy as np
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.periodic import periodic_steady_state
-from gearlib.simulation import simulate
-from gearlib.spectra import harmonic_amplitudes
-from gearlib.sweep import speed_sweep
+from gearlib.solvers.periodic import periodic_steady_state
+from gearlib.solvers.simulation import simulate
+from gearlib.solvers.spectra import harmonic_amplitudes
+from gearlib.studies.sweep import speed_sweep
 
 DOFS = ("y_p", "x_p", "theta_p")
 PER = 32  # samples per mesh period, for both the orbit and the runs

@@ -1,110 +1,113 @@
 """gearlib: the 6-DOF spur-gear model of Hamad, Brethee & Ibrahim (2021), corrected and tested.
 
-The light modules (parameters, geometry, mesh, friction) import with NumPy only; the solvers import
-SciPy on first use and evaluate the SymPy derivation from its generated numeric form
-(:mod:`gearlib.codegen`, :mod:`gearlib._derived`), so ``import gearlib`` stays fast and SymPy is
-imported only by code that derives. The model core
-needs NumPy, SciPy and SymPy; ``gearlib.figures`` adds Matplotlib and ``gearlib.widgets`` ipywidgets
-(the extras ``gearlib[figures]`` and ``gearlib[widgets]``).
+The front door. Everything a chapter or a script needs is a name of this package (the model, the
+solvers, the studies), of :mod:`gearlib.figures` (the figures) or of :mod:`gearlib.widgets` (the
+widgets)::
 
-Layer map (:data:`LAYERS`, enforced by ``tests/test_layers.py``): a module imports only from its own
-layer's lower neighbours and from layers below it, never from a layer above.
+    from gearlib import GearParameters, gear_system, periodic_steady_state
+    model = gear_system(GearParameters(mu0=0.1))
+    ss = periodic_steady_state(model)
+    ss.time_base.gmf_hz, ss.peak_of("y_p")
 
-====  ==========================================================  =====================================
- 0    ``paper``, ``involute``, ``equations``, ``codegen``,         the paper's numbers; formulas; the SymPy derivation and its
-      ``_derived``, ``spectra``, ``indicators``, ``parallel``      generated numeric form; FFT; condition indicators; executors
- 1    ``parameters``                                               the one input of every solver
- 2    ``geometry``                                                 derived geometry and kinematics
- 3    ``mesh``, ``tooth_stiffness``                                contact positions, stiffness, damping; a tooth's stiffness
- 4    ``friction``                                                 arms, sliding velocity, friction factors
- 5    ``system``                                                   the derivation as numeric matrices
- 6    ``modal``, ``periodic``, ``simulation``, ``sweep``,          solvers: modes, steady state, time, speed,
-      ``revolution``                                               steady state over a pinion revolution
- 7    ``studies``, ``cracked_tooth``                               friction comparison, scans; the Response protocol; a crack
- 8    ``identification``, ``variants``, ``scorecard``              studies of the paper's numbers
- P1   ``figures.*``                                                draw results (any core layer, never widgets)
- P2   ``widgets.*``                                                controls -> a study -> a figure
- P3   ``__main__``                                                 the command line (the top consumer: scorecard, figures)
-====  ==========================================================  =====================================
+Names are imported on first use, so ``import gearlib`` stays light: the solvers import SciPy when
+called, the derivation's numeric form is generated code (:mod:`gearlib.model.codegen`), and SymPy is
+imported only by code that derives. The model core needs NumPy, SciPy and SymPy;
+``gearlib.figures`` adds Matplotlib and ``gearlib.widgets`` ipywidgets (the extras
+``gearlib[figures]`` and ``gearlib[widgets]``).
+
+The folders are the layers (:data:`LAYERS`, enforced by ``tests/test_layers.py``): a module imports
+only from its own folder or from a folder below it, and never in a cycle.
+
+==============  ===================================================================================
+``paper``       the paper's reported numbers (imports nothing of gearlib)
+``model/``      parameters, geometry, mesh, tooth stiffness (potential energy, ISO 6336), friction,
+                the SymPy derivation and its generated numeric form, the built system, the mesh
+                over a revolution
+``solvers/``    modes, steady state over a mesh period and over a revolution, time integration,
+                spectra, condition indicators, the response protocol every result follows
+``studies/``    the questions the chapters ask: friction comparison, modal and bearing scans, speed
+                sweeps and stability maps, identification, variants, the scorecard, a cracked tooth
+``figures/``    draw results (never solve)
+``course_kit``  the paper's figures as files for slides (solves, then calls the figures)
+``widgets/``    controls -> a study -> a figure
+``__main__``    the command line
+==============  ===================================================================================
+
+Every solver and study takes the model -- the built :class:`GearSystem` (:func:`gear_system`), or
+:class:`GearParameters` as a convenience -- and every response carries its parameters and its time
+base (:attr:`~gearlib.solvers.response.DofAccess.time_base`) with accessors by DOF name.
 """
 
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from ._lazy import attach
+from ._moved import install as _install_moved_paths
 
-from .friction import (
-    FrictionFactors,
-    friction_arms,
-    friction_coefficients,
-    friction_factors,
-    friction_force,
-    friction_torques,
-    sliding_velocity,
-)
-from .geometry import Geometry, gear_geometry
-from .mesh import (
-    contact_positions,
-    mean_mesh_stiffness,
-    mesh_damping,
-    mesh_stiffness,
-    pairs_in_contact,
-    static_mesh_load,
-    switching_times,
-)
-from .parameters import PARAMETER_NAMES, GearParameters
+__version__ = "0.2.0"
 
-__version__ = "0.1.0"
-
-#: The layers of the package, lowest first (see the module docstring); within a layer, modules may
-#: import one another only as long as there is no cycle.
+#: The layers, lowest first: top-level folders and modules of the package (see the docstring).
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("paper", "involute", "equations", "codegen", "_derived", "spectra", "indicators", "parallel"),
-    ("parameters",),
-    ("geometry",),
-    ("mesh", "tooth_stiffness"),
-    ("friction",),
-    ("system",),
-    ("modal", "periodic", "simulation", "sweep", "revolution"),
-    ("studies", "cracked_tooth"),
-    ("identification", "variants", "scorecard"),
+    ("paper", "_lazy", "_moved"),
+    ("model",),
+    ("solvers",),
+    ("studies",),
     ("figures",),
+    ("course_kit",),
     ("widgets",),
     ("__main__",),
 )
 
-_LAZY = {
-    "derive_equations": "equations",
-    "DOF_NAMES": "equations",
-    "gear_system": "system",
-    "friction_power": "system",
-    "modal_analysis": "modal",
-    "frequency_response": "modal",
-    "periodic_steady_state": "periodic",
-    "ParametricInstabilityError": "periodic",
-    "simulate": "simulation",
-    "static_equilibrium": "simulation",
-    "SimulationError": "simulation",
-    "amplitude_spectrum": "spectra",
-    "harmonic_amplitudes": "spectra",
-    "peak_amplitude": "spectra",
-    "scorecard": "scorecard",
-    "friction_comparison": "studies",
-    "mean_system_response": "studies",
-    "bearing_stiffness_scan": "studies",
-    "damping_study": "studies",
-    "PAPER": "paper",
+#: module (relative to gearlib) -> the names the front door exports from it.
+EXPORTS: dict[str, tuple[str, ...]] = {
+    ".paper": ("PAPER", "PAPER_FIGURES", "PRINTED_CONTACT_RATIO", "PAPER_FREQUENCIES_HZ", "FRICTION_PEAK_FACTOR"),
+    # the model
+    ".model.parameters": ("GearParameters", "PARAMETER_NAMES", "parse_assignment"),
+    ".model.involute": ("contact_path",),
+    ".model.geometry": ("Geometry", "TimeBase", "gear_geometry", "contact_path_of", "contact_ratio_of",
+                        "valid_addendum_range"),
+    ".model.mesh": ("MeshSegment", "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping",
+                    "mean_mesh_stiffness", "static_mesh_load", "mesh_damping_coefficient", "mesh_segments",
+                    "switching_times", "period_average", "pitch_point_times"),
+    ".model.tooth_stiffness": ("ToothProperties", "Crack", "ToothGeometry", "PairToothGeometry", "ToothCompliances",
+                               "tooth_geometry", "max_crack_depth", "pair_stiffnesses", "cracked_pairs",
+                               "tooth_compliances", "pair_stiffness", "pe_mesh_stiffness"),
+    ".model.iso6336": ("ISO6336Stiffness", "iso6336_stiffness", "iso6336_single_pair_stiffness"),
+    ".model.friction": ("FrictionFactors", "friction_arms", "sliding_velocity", "friction_coefficients",
+                        "friction_factors", "friction_force", "friction_torques", "gear_torque_sign"),
+    ".model.equations": ("SymbolicModel", "derive_equations", "printed_equations", "DOF_NAMES",
+                         "REDUCED_POSITION_NAMES", "latex_lines", "matrix_entries_latex", "dot_notation"),
+    ".model.system": ("GearSystem", "SegmentMatrices", "MeshCoefficients", "Model", "gear_system", "as_system",
+                      "as_parameters", "bearing_damping", "model_constants", "parameter_values", "friction_power",
+                      "mean_friction_power"),
+    ".model.revolution_mesh": ("CoefficientFunction", "PeriodClass", "RevolutionMesh", "paper_period_class",
+                               "paper_revolution_mesh", "coefficients_with_stiffness"),
+    # the solvers
+    ".solvers.response": ("Response", "dof_index"),
+    ".solvers.modal": ("Mode", "ModalAnalysis", "FrequencyResponse", "modal_analysis", "frequency_response"),
+    ".solvers.periodic": ("SteadyState", "ParametricInstabilityError", "periodic_steady_state",
+                          "floquet_multipliers", "is_stable"),
+    ".solvers.revolution": ("RevolutionSteadyState", "PropagatorCache", "revolution_steady_state",
+                            "revolution_steady_states", "as_revolution_mesh"),
+    ".solvers.simulation": ("TimeResponse", "SimulationError", "simulate", "static_equilibrium"),
+    ".solvers.spectra": ("Spectrum", "amplitude_spectrum", "harmonic_amplitudes", "peak_amplitude"),
+    ".solvers.indicators": ("ConditionIndicators", "condition_indicators", "difference_signal",
+                            "order_amplitudes", "kurtosis"),
+    # the studies
+    ".studies.parallel": ("map_points",),
+    ".studies.comparison": ("balance_load", "FrictionComparison", "friction_comparison", "DampingStudy",
+                            "damping_study", "DAMPING_FORMS"),
+    ".studies.modal_studies": ("MeanSystemResponse", "mean_system_response", "StiffnessScan",
+                               "bearing_stiffness_scan"),
+    ".studies.sweep": ("SpeedSweep", "StabilityMap", "speed_sweep", "stability_map", "resonance_speeds"),
+    ".studies.identification": ("BearingFit", "DEFAULT_FIT_MODES", "VALLEY_TOLERANCE", "highest_mode_bound_hz",
+                                "fit_bearing_stiffness", "eigenvalue_list_hz", "IdentificationStudy",
+                                "identification_study"),
+    ".studies.variants": ("VARIANTS", "VariantResult", "friction_variant_study"),
+    ".studies.scorecard": ("FIGURE_VERDICTS", "figure_verdicts", "BASES", "ScoreRow", "score_rows", "verdict",
+                           "scorecard", "fitted_modes"),
+    ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",
+                               "INDICATOR_NAMES"),
 }
 
-__all__ = [
-    "GearParameters", "PARAMETER_NAMES", "Geometry", "gear_geometry",
-    "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping", "mean_mesh_stiffness", "static_mesh_load",
-    "switching_times", "FrictionFactors", "friction_arms", "sliding_velocity", "friction_coefficients",
-    "friction_factors", "friction_force", "friction_torques", *_LAZY,
-]
-
-
-def __getattr__(name: str) -> Any:
-    if name in _LAZY:
-        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
-    raise AttributeError(f"module 'gearlib' has no attribute {name!r}")
+__getattr__, __dir__, __all__ = attach(__name__, {k.lstrip("."): v for k, v in EXPORTS.items()})
+_install_moved_paths()

@@ -5,7 +5,7 @@
 regenerates it, one file per figure (needs the ``figures`` extra).
 ``python -m gearlib crack --depth Q [--mu0 MU] [--angle DEG] [--dof y_p] [--json] [--set ...]``: the
 condition indicators of the steady vibration over one pinion revolution with a root crack of depth
-Q (m) on one pinion tooth, next to the healthy gear's (:mod:`gearlib.cracked_tooth`).
+Q (m) on one pinion tooth, next to the healthy gear's (:mod:`gearlib.studies.cracked_tooth`).
 """
 
 from __future__ import annotations
@@ -15,9 +15,9 @@ import json
 import sys
 from typing import Any, Sequence
 
-from .parameters import GearParameters, PARAMETER_NAMES, parse_assignment
+from .model.parameters import GearParameters, PARAMETER_NAMES, parse_assignment
 
-#: The formats of the figures command (gearlib.figures.paper_figures.FORMATS; repeated here so that
+#: The formats of the figures command (gearlib.course_kit.FORMATS; repeated here so that
 #: the parser, and the scorecard command, work without Matplotlib).
 FIGURE_FORMATS = ("svg", "pdf", "png")
 
@@ -47,7 +47,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _crack(args: argparse.Namespace, params: GearParameters) -> int:
-    from .cracked_tooth import INDICATOR_NAMES, crack_depth_sweep
+    from .studies.cracked_tooth import INDICATOR_NAMES, crack_depth_sweep
 
     mu0 = params.mu0 if args.mu0 is None else args.mu0
     try:
@@ -91,7 +91,7 @@ def _table(data: dict[str, Any]) -> str:
             hp = " ".join(f"{x:g}" for x in q["harmonics"])
             lines.append(f"  {case:17s} {dof}: {r['peak']:8.1f} | {h}   ({q['peak']:g} | {hp})")
     lines.append("Scorecard: quantity | paper | ours | ratio | verdict (by basis: only independent rows are predictions)")
-    from .scorecard import BASES
+    from .studies.scorecard import BASES
 
     for basis in BASES:
         lines.append(f" {basis}")
@@ -113,7 +113,7 @@ def _figures(out: str, fmt: str, layout: str = "book") -> int:
               file=sys.stderr)
         return 2
     matplotlib.use("Agg")  # files only, never a window
-    from .figures.paper_figures import write_paper_figures
+    from .course_kit import write_paper_figures
 
     try:
         paths = write_paper_figures(out, fmt, layout=layout)
@@ -136,7 +136,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     if args.command == "crack":
         return _crack(args, params)
-    from .scorecard import scorecard
+    from .studies.scorecard import scorecard
 
     data = scorecard(params)
     print(json.dumps(data, indent=2) if args.json else _table(data))

@@ -306,7 +306,7 @@ def main(argv: list[str] | None = None) -> int:
         lock = build_pyodide_dist(pyodide_dir)
         wheels = Path(tmp) / "wheels"
         wheels.mkdir()
-        # No sympy: gearlib evaluates the derivation from its generated module (gearlib._derived);
+        # No sympy: gearlib evaluates the derivation from its generated module (gearlib.model._derived);
         # the one chapter that derives imports sympy itself, and the kernel loads it from that import.
         add_local_wheel(lock, pyodide_dir, build_gearlib_wheel(wheels), "gearlib", ["gearlib"],
                         ["numpy", "scipy", "matplotlib", "ipywidgets"])

@@ -146,7 +146,7 @@ def test_figures_png_files_decode(figure_runs):
 def test_figures_are_deterministic(figure_runs, fmt, tmp_path):
     # Drawn again in this process, seconds later: a date or a random SVG id would differ. Figures
     # 1-4 (clip paths, hatching, text) need no solver.
-    from gearlib.figures.paper_figures import PAPER_FIGURE_SET, draw_paper_figure, save_figure
+    from gearlib.course_kit import PAPER_FIGURE_SET, draw_paper_figure, save_figure
     import matplotlib.pyplot as plt
 
     out, _ = figure_runs[fmt]
@@ -194,7 +194,7 @@ def test_figures_without_matplotlib_exits_2_with_one_line(tmp_path):
 
 def test_figure_table_matches_the_paper_and_the_parser():
     from gearlib.__main__ import FIGURE_FORMATS
-    from gearlib.figures.paper_figures import FORMATS as WRITTEN, PAPER_FIGURE_SET
+    from gearlib.course_kit import FORMATS as WRITTEN, PAPER_FIGURE_SET
 
     assert FIGURE_FORMATS == WRITTEN == FORMATS
     assert [f.number for f in PAPER_FIGURE_SET] == sorted(FIGURE_NUMBERS, key=_paper_order)
@@ -202,7 +202,7 @@ def test_figure_table_matches_the_paper_and_the_parser():
 
 
 def test_crack_command_reports_the_indicators(capsys):
-    from gearlib.cracked_tooth import crack_indicators
+    from gearlib.studies.cracked_tooth import crack_indicators
 
     assert main(["crack", "--depth", "1e-3", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
@@ -222,7 +222,7 @@ def test_every_kit_legend_entry_is_drawn_in_its_figure():
     """fig07 (without friction) once listed the "paper: lower bound" line only fig08 draws."""
     import matplotlib.pyplot as plt
 
-    from gearlib.figures.paper_figures import draw_paper_figure
+    from gearlib.course_kit import draw_paper_figure
 
     for number, expected in (("7", ["paper's amplitude"]), ("8", ["paper's amplitude", "paper: lower bound"])):
         fig = draw_paper_figure(number)
@@ -237,7 +237,7 @@ def test_every_kit_legend_entry_is_drawn_in_its_figure():
 def test_slide_layout_puts_the_panels_side_by_side_on_16_to_9(number):
     import matplotlib.pyplot as plt
 
-    from gearlib.figures.paper_figures import SLIDE_SIZE_IN, _panels, draw_paper_figure
+    from gearlib.course_kit import SLIDE_SIZE_IN, _panels, draw_paper_figure
 
     book = draw_paper_figure(number)
     slide = draw_paper_figure(number, layout="slides")

@@ -5,12 +5,12 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.cracked_tooth import INDICATOR_NAMES, crack_depth_sweep, crack_indicators, cracked_mesh
-from gearlib.friction import friction_factors
-from gearlib.mesh import mean_mesh_stiffness
-from gearlib.revolution import revolution_steady_state
-from gearlib.system import gear_system
-from gearlib.tooth_stiffness import ToothProperties, max_crack_depth, pair_stiffnesses
+from gearlib.studies.cracked_tooth import INDICATOR_NAMES, crack_depth_sweep, crack_indicators, cracked_mesh
+from gearlib.model.friction import friction_factors
+from gearlib.model.mesh import mean_mesh_stiffness
+from gearlib.solvers.revolution import revolution_steady_state
+from gearlib.model.system import gear_system
+from gearlib.model.tooth_stiffness import ToothProperties, max_crack_depth, pair_stiffnesses
 
 P = GearParameters()
 G = gear_geometry(P)

@@ -1,6 +1,6 @@
-"""The generated numeric model (gearlib._derived) is the SymPy derivation, and is used only while it is.
+"""The generated numeric model (gearlib.model._derived) is the SymPy derivation, and is used only while it is.
 
-See gearlib.codegen: the derivation runs once, its lambdified functions are printed into a module,
+See gearlib.model.codegen: the derivation runs once, its lambdified functions are printed into a module,
 and later starts load that module. These tests re-derive and compare, so the cache cannot drift.
 """
 
@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from gearlib import codegen
-from gearlib.equations import derive_equations
+from gearlib.model import codegen
+from gearlib.model.equations import derive_equations
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +36,7 @@ def _random_points(sm, n, seed):
 
 def test_shipped_module_is_generated_from_the_current_derivation(shipped):
     assert shipped.DERIVATION_KEY == codegen.derivation_key(), (
-        "gearlib/_derived.py was generated from another derivation: run `make derived`")
+        "gearlib/model/_derived.py was generated from another derivation: run `make derived`")
 
 
 def test_shipped_module_takes_the_derivations_symbols_in_order(sm, shipped):
@@ -65,8 +65,8 @@ def test_the_solvers_run_on_the_cache_without_sympy():
     code = (
         "import sys\n"
         "from gearlib import GearParameters, periodic_steady_state, modal_analysis\n"
-        "from gearlib.system import _numeric_functions\n"
-        "import gearlib._derived as d\n"
+        "from gearlib.model.system import _numeric_functions\n"
+        "import gearlib.model._derived as d\n"
         "periodic_steady_state(GearParameters()); modal_analysis(GearParameters())\n"
         "assert _numeric_functions().A_reduced is d.A_reduced\n"
         "assert 'sympy' not in sys.modules, 'SymPy was imported'\n"

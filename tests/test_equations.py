@@ -3,8 +3,8 @@ import pytest
 import sympy as sp
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.equations import derive_equations, printed_equations
-from gearlib.system import gear_system, parameter_values
+from gearlib.model.equations import derive_equations, printed_equations
+from gearlib.model.system import gear_system, parameter_values
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +24,7 @@ def _sym(sm, name):
 def test_symbolic_matrices_equal_numeric_functions(sm):
     rng = np.random.default_rng(1)
     sys_ = gear_system(GearParameters())
-    fns = __import__("gearlib.system", fromlist=["_numeric_functions"])._numeric_functions()
+    fns = __import__("gearlib.model.system", fromlist=["_numeric_functions"])._numeric_functions()
     for _ in range(5):
         vals = _random_values(rng, sm)
         args = [vals[s] for s in list(sm.parameters) + list(sm.coefficients)]
@@ -140,7 +140,7 @@ def test_named_records_follow_the_derivations_symbols(params, sm):
     # must name every symbol, and nothing else.
     from dataclasses import fields
 
-    from gearlib.system import MeshCoefficients, model_constants
+    from gearlib.model.system import MeshCoefficients, model_constants
 
     assert set(model_constants(params)) == {s.name for s in sm.parameters}
     assert [f.name for f in fields(MeshCoefficients)] == [s.name for s in sm.coefficients]
@@ -154,7 +154,7 @@ def test_named_records_follow_the_derivations_symbols(params, sm):
 def test_display_helpers_keep_every_term():
     import sympy as sp
 
-    from gearlib.equations import derive_equations, dot_notation, latex_lines, matrix_entries_latex
+    from gearlib.model.equations import derive_equations, dot_notation, latex_lines, matrix_entries_latex
 
     sm = derive_equations()
     expr = dot_notation(sm.mesh_force)

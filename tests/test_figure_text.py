@@ -57,7 +57,7 @@ def book() -> SimpleNamespace:
 
 @cache
 def steady() -> SimpleNamespace:
-    from gearlib.periodic import periodic_steady_state
+    from gearlib.solvers.periodic import periodic_steady_state
 
     b = book()
     return SimpleNamespace(ss=periodic_steady_state(b.p), ss0=periodic_steady_state(b.p0),
@@ -66,7 +66,7 @@ def steady() -> SimpleNamespace:
 
 @cache
 def time_runs() -> SimpleNamespace:
-    from gearlib.simulation import simulate
+    from gearlib.solvers.simulation import simulate
 
     b = book()
     kw = {"method": "LSODA", "rtol": 1e-8, "samples_per_period": 64}
@@ -79,7 +79,7 @@ def time_runs() -> SimpleNamespace:
 
 def _multipliers():
     from gearlib.figures.sweep import floquet_multipliers_figure
-    from gearlib.periodic import floquet_multipliers
+    from gearlib.solvers.periodic import floquet_multipliers
 
     b = book()
     lam = floquet_multipliers(b.p.replace(zeta_mesh=0.0, zeta_bearing=0.002, n_p_rpm=4550.0))
@@ -89,7 +89,7 @@ def _multipliers():
 
 def _order_plot():
     from gearlib.figures.sweep import order_plot_figure
-    from gearlib.sweep import resonance_speeds, speed_sweep
+    from gearlib.studies.sweep import resonance_speeds, speed_sweep
 
     p = book().p
     # the chapter sweeps 300 speeds over the same range (15 s); the texts are the same with 41
@@ -99,7 +99,7 @@ def _order_plot():
 
 def _stability_chart():
     from gearlib.figures.sweep import stability_chart_figure
-    from gearlib.sweep import resonance_speeds, stability_map
+    from gearlib.studies.sweep import resonance_speeds, stability_map
 
     p_map = book().p.replace(zeta_bearing=0.002)
     smap = stability_map(p_map, np.linspace(4000.0, 5000.0, 61), "zeta_mesh", np.linspace(0.0, 0.006, 13))
@@ -110,9 +110,9 @@ def _stability_chart():
 @cache
 def cracked() -> SimpleNamespace:
     """The inputs of the chapter "A cracked tooth" (coarser where the texts do not depend on it)."""
-    from gearlib.cracked_tooth import crack_depth_sweep, cracked_mesh
-    from gearlib.revolution import revolution_steady_state
-    from gearlib.tooth_stiffness import max_crack_depth
+    from gearlib.studies.cracked_tooth import crack_depth_sweep, cracked_mesh
+    from gearlib.solvers.revolution import revolution_steady_state
+    from gearlib.model.tooth_stiffness import max_crack_depth
 
     p = book().p
     q_max = max_crack_depth(p)
@@ -129,9 +129,10 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
     from gearlib.figures import friction as fr
     from gearlib.figures import geometry, model, modes, response, scorecard, stiffness
     from gearlib.figures import sweep as sw
-    from gearlib.identification import identification_study
-    from gearlib.scorecard import score_rows
-    from gearlib.studies import bearing_stiffness_scan, damping_study, mean_system_response
+    from gearlib.studies.identification import identification_study
+    from gearlib.studies.scorecard import score_rows
+    from gearlib.studies.comparison import damping_study
+    from gearlib.studies.modal_studies import bearing_stiffness_scan, mean_system_response
 
     b = book()
     p = b.p
@@ -225,7 +226,7 @@ def _widget_cases() -> dict[str, tuple[Callable[[], object], list[str]]]:
         "spectra: spectra_widget": (spectra_widget, ["response_views.SpectrumView"]),
         "beyond: sweep_widget": (sweep_widget, ["sweep.order_plot_figure"]),
         "gaps: variant_widget": (variant_widget, ["scorecard.variant_response_figure"]),
-        "cracked_tooth: crack_widget": (crack_widget, ["cracked_tooth.sideband_figure"]),
+        "cracked_tooth: crack_widget": (crack_widget, ["cracked_tooth.crack_difference_figure", "cracked_tooth.sideband_figure"]),
     }
 
 

@@ -22,7 +22,7 @@ from gearlib import (
     sliding_velocity,
 )
 from gearlib.figures._style import COLORS
-from gearlib.mesh import static_mesh_load, switching_times
+from gearlib.model.mesh import static_mesh_load, switching_times
 from gearlib.figures.friction import (
     friction_arms_figure,
     friction_force_torque_figure,
@@ -413,7 +413,7 @@ def test_widget_starts_with_a_figure_and_redraws(build, shown):
 
 
 def test_stiffness_widget_addendum_slider_spans_the_valid_range_in_mm(shown):
-    from gearlib.geometry import contact_ratio_of, valid_addendum_range
+    from gearlib.model.geometry import contact_ratio_of, valid_addendum_range
 
     box = stiffness_widget()
     controls, status, out = _parts(box)

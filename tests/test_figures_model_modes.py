@@ -18,7 +18,7 @@ from matplotlib.colors import to_hex  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
 from gearlib import GearParameters, frequency_response  # noqa: E402
-from gearlib.equations import DOF_NAMES  # noqa: E402
+from gearlib.model.equations import DOF_NAMES  # noqa: E402
 from gearlib.figures._style import COLORS  # noqa: E402
 from gearlib.figures.friction import friction_power_figure  # noqa: E402
 from gearlib.figures.model import six_dof_schematic  # noqa: E402
@@ -27,8 +27,8 @@ from gearlib.figures.modes import (  # noqa: E402
     modal_table,
     modes_vs_bearing_stiffness_figure,
 )
-from gearlib.modal import modal_analysis  # noqa: E402
-from gearlib.studies import bearing_stiffness_scan, mean_system_response  # noqa: E402
+from gearlib.solvers.modal import modal_analysis  # noqa: E402
+from gearlib.studies.modal_studies import bearing_stiffness_scan, mean_system_response  # noqa: E402
 from gearlib.widgets.modes import modes_widget  # noqa: E402
 
 from .figure_checks import line, measured_mesh_period, numbers, vlines, xy  # noqa: E402

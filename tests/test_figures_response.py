@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 import gearlib.widgets._base as widget_base
 import gearlib.widgets.response as widget_response
 from gearlib import GearParameters, gear_geometry
-from gearlib.equations import DOF_NAMES
+from gearlib.model.equations import DOF_NAMES
 from gearlib.figures._style import COLORS
 from gearlib.figures.response import (
     harmonic_bars_figure,
@@ -21,8 +21,8 @@ from gearlib.figures.response import (
     transient_figure,
 )
 from gearlib.figures.response_views import SpectrumView, TimeResponseView
-from gearlib.periodic import periodic_steady_state
-from gearlib.simulation import simulate
+from gearlib.solvers.periodic import periodic_steady_state
+from gearlib.solvers.simulation import simulate
 from gearlib.widgets.response import spectra_widget, time_response_widget
 
 from .figure_checks import bar_centres, bar_heights, dft_amplitudes, hlines, measured_mesh_period, number, xy

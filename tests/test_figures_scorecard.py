@@ -12,7 +12,7 @@ from matplotlib.colors import to_hex
 from scipy.linalg import eig
 
 from gearlib import GearParameters, modal_analysis
-from gearlib.equations import DOF_NAMES
+from gearlib.model.equations import DOF_NAMES
 from gearlib.figures._style import COLORS
 from gearlib.figures.scorecard import (
     VERDICT_COLORS,
@@ -25,11 +25,11 @@ from gearlib.figures.scorecard import (
     variant_response_figure,
     variant_table,
 )
-from gearlib.periodic import ParametricInstabilityError, periodic_steady_state
-from gearlib.identification import identification_study
-from gearlib.studies import FrictionComparison, damping_study
-from gearlib.scorecard import BASES, FIGURES, ScoreRow, figure_verdicts, score_rows
-from gearlib.variants import VARIANTS, VariantResult, friction_variant_study
+from gearlib.solvers.periodic import ParametricInstabilityError, periodic_steady_state
+from gearlib.studies.identification import identification_study
+from gearlib.studies.comparison import FrictionComparison, damping_study
+from gearlib.studies.scorecard import BASES, FIGURES, ScoreRow, figure_verdicts, score_rows
+from gearlib.studies.variants import VARIANTS, VariantResult, friction_variant_study
 from gearlib.widgets.variants import linear_variants, variant_figure, variant_widget
 
 from .figure_checks import bar_heights, hlines, line, md_rows, number, numbers, textbook_geometry, vlines, xy

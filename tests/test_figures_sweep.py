@@ -18,10 +18,10 @@ from gearlib.figures.sweep import (
     periodic_check_figure,
     stability_chart_figure,
 )
-from gearlib.periodic import floquet_multipliers, periodic_steady_state
-from gearlib.simulation import simulate
-from gearlib.sweep import StabilityMap, resonance_speeds, speed_sweep, stability_map
-from gearlib.equations import DOF_NAMES
+from gearlib.solvers.periodic import floquet_multipliers, periodic_steady_state
+from gearlib.solvers.simulation import simulate
+from gearlib.studies.sweep import StabilityMap, resonance_speeds, speed_sweep, stability_map
+from gearlib.model.equations import DOF_NAMES
 from gearlib.figures._style import COLORS
 from gearlib.widgets import _base
 

@@ -161,8 +161,8 @@ def test_factors_without_friction_are_zero(params):
 
 
 def test_mean_friction_power_is_the_exact_period_average():
-    from gearlib.mesh import pairs_in_contact, static_mesh_load
-    from gearlib.system import friction_power, mean_friction_power
+    from gearlib.model.mesh import pairs_in_contact, static_mesh_load
+    from gearlib.model.system import friction_power, mean_friction_power
 
     p = GearParameters()
     T = gear_geometry(p).mesh_period

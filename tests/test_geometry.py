@@ -111,7 +111,7 @@ def test_textbook_reference_agrees_with_the_plane_construction(params):
 
 
 def test_valid_addendum_range_is_where_the_model_holds():
-    from gearlib.geometry import contact_ratio_of, valid_addendum_range
+    from gearlib.model.geometry import contact_ratio_of, valid_addendum_range
 
     p = GearParameters()
     lo, hi = valid_addendum_range(p)

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters
-from gearlib.identification import VALLEY_TOLERANCE, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
-from gearlib.modal import modal_analysis
+from gearlib.studies.identification import VALLEY_TOLERANCE, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
+from gearlib.solvers.modal import modal_analysis
 from gearlib.paper import PAPER
 
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from gearlib.indicators import ConditionIndicators, condition_indicators, difference_signal, kurtosis, order_amplitudes
+from gearlib.solvers.indicators import ConditionIndicators, condition_indicators, difference_signal, kurtosis, order_amplitudes
 
 Z = 58  # teeth of the watched gear
 N = Z * 64  # samples per revolution

@@ -28,7 +28,7 @@ def _run(code: str) -> subprocess.CompletedProcess:
 def test_core_and_studies_run_without_matplotlib_and_ipywidgets():
     out = _run(
         "from gearlib import GearParameters, friction_comparison, modal_analysis, friction_power\n"
-        "from gearlib.scorecard import score_rows\n"
+        "from gearlib.studies.scorecard import score_rows\n"
         "p = GearParameters()\n"
         "print(len(modal_analysis(p).modes), round(friction_comparison(p).ratio('y_p'), 3), len(score_rows(p)))\n"
     )
@@ -81,27 +81,49 @@ def test_no_import_cycles():
     assert cycles == []
 
 
+def _layer_of_module(module: str, layer_of: dict[str, int]) -> int:
+    """A module's layer is its top-level folder (or top-level module) under gearlib."""
+    return layer_of[module.removeprefix("gearlib.").split(".")[0]]
+
+
+def test_the_folders_are_the_layer_map():
+    """Every top-level folder and module of the package is one entry of gearlib.LAYERS, and back."""
+    import gearlib
+
+    on_disk = {f.stem for f in PACKAGE.glob("*.py") if f.name != "__init__.py"}
+    on_disk |= {d.name for d in PACKAGE.iterdir() if (d / "__init__.py").is_file()}
+    assert on_disk == {name for layer in gearlib.LAYERS for name in layer}
+
+
 def test_the_core_never_imports_the_presentation_layers():
     edges = _imports()
-    core = [m for m in edges if not m.startswith(("gearlib.figures", "gearlib.widgets")) and m != "gearlib.__main__"]
-    offenders = {m: sorted(t for t in edges[m] if t.startswith(("gearlib.figures", "gearlib.widgets"))) for m in core}
+    presentation = ("gearlib.figures", "gearlib.widgets", "gearlib.course_kit", "gearlib.__main__")
+    core = [m for m in edges if not m.startswith(presentation)]
+    offenders = {m: sorted(t for t in edges[m] if t.startswith(presentation)) for m in core}
     assert {m: t for m, t in offenders.items() if t} == {}
     figures = [m for m in edges if m.startswith("gearlib.figures")]
-    assert {m: sorted(t for t in edges[m] if t.startswith("gearlib.widgets")) for m in figures if
-            any(t.startswith("gearlib.widgets") for t in edges[m])} == {}
+    assert {m: sorted(t for t in edges[m] if t.startswith(("gearlib.widgets", "gearlib.course_kit"))) for m in figures
+            if any(t.startswith(("gearlib.widgets", "gearlib.course_kit")) for t in edges[m])} == {}
 
 
 def test_every_import_goes_down_the_layer_map():
+    """A module imports from its own folder or a lower one: never up (e.g. no solver imports a study)."""
     import gearlib
 
     layer_of = {name: i for i, layer in enumerate(gearlib.LAYERS) for name in layer}
     edges = _imports()
-
-    def layer(module: str) -> int:
-        name = module.removeprefix("gearlib.").split(".")[0]
-        return layer_of[name]
-
     modules = [m for m in edges if m != "gearlib"]
-    assert all(m.removeprefix("gearlib.").split(".")[0] in layer_of for m in modules), "a module with no layer"
-    upward = sorted((m, t) for m in modules for t in edges[m] if t != "gearlib" and layer(t) > layer(m))
+    upward = sorted((m, t) for m in modules for t in edges[m]
+                    if t != "gearlib" and _layer_of_module(t, layer_of) > _layer_of_module(m, layer_of))
     assert upward == []
+
+
+def test_the_layer_test_sees_an_upward_import():
+    """The import graph is read from the source: a solver importing a study would be an upward edge."""
+    import gearlib
+
+    layer_of = {name: i for i, layer in enumerate(gearlib.LAYERS) for name in layer}
+    assert _layer_of_module("gearlib.studies.sweep", layer_of) > _layer_of_module("gearlib.solvers.periodic", layer_of)
+    edges = _imports()
+    assert "gearlib.model.system" in edges["gearlib.solvers.periodic"]
+    assert "gearlib.solvers.periodic" in edges["gearlib.studies.sweep"]

@@ -13,7 +13,7 @@ from gearlib import (
     pairs_in_contact,
     sliding_velocity,
 )
-from gearlib.mesh import mesh_segments, switching_times
+from gearlib.model.mesh import mesh_segments, switching_times
 
 from .figure_checks import textbook_geometry
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters
-from gearlib.modal import frequency_response, modal_analysis
-from gearlib.system import gear_system
+from gearlib.solvers.modal import frequency_response, modal_analysis
+from gearlib.model.system import gear_system
 
 
 def test_five_vibration_modes_and_a_speed_root(params):
@@ -66,8 +66,8 @@ def test_frequency_response_peaks_near_modes(params):
 def _hand_built_receptance(p: GearParameters, f_hz: np.ndarray) -> np.ndarray:
     """Velocity per N of mesh force from (K - w^2 M + i w C)^-1, assembled here from the free bodies
     in the six absolute coordinates (not from the reduced first-order form the library solves)."""
-    from gearlib.mesh import mean_mesh_stiffness, mesh_damping_coefficient
-    from gearlib.system import bearing_damping
+    from gearlib.model.mesh import mean_mesh_stiffness, mesh_damping_coefficient
+    from gearlib.model.system import bearing_damping
 
     g = gear_system(p).geometry
     km = mean_mesh_stiffness(p)

@@ -4,15 +4,15 @@ import subprocess
 import sys
 
 from gearlib import paper
-from gearlib.geometry import gear_geometry
-from gearlib.parameters import GearParameters
-from gearlib.scorecard import FIGURES
+from gearlib.model.geometry import gear_geometry
+from gearlib.model.parameters import GearParameters
+from gearlib.studies.scorecard import FIGURES
 
 
 def test_paper_module_imports_without_the_solvers():
     # (numpy comes with the gearlib package itself; the paper module must add no solver or plotting)
     code = ("import sys, gearlib.paper; print(sorted(m for m in ('scipy', 'sympy', 'matplotlib', "
-            "'gearlib.modal', 'gearlib.periodic', 'gearlib.scorecard') if m in sys.modules))")
+            "'gearlib.solvers.modal', 'gearlib.solvers.periodic', 'gearlib.studies.scorecard') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 

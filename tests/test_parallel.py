@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters
-from gearlib.cracked_tooth import crack_depth_sweep
-from gearlib.identification import identification_study
-from gearlib.parallel import map_points
-from gearlib.studies import bearing_stiffness_scan, damping_study
-from gearlib.sweep import speed_sweep, stability_map
-from gearlib.variants import friction_variant_study
+from gearlib.studies.cracked_tooth import crack_depth_sweep
+from gearlib.studies.identification import identification_study
+from gearlib.studies.parallel import map_points
+from gearlib.studies.comparison import damping_study
+from gearlib.studies.modal_studies import bearing_stiffness_scan
+from gearlib.studies.sweep import speed_sweep, stability_map
+from gearlib.studies.variants import friction_variant_study
 
 P = GearParameters()
 

@@ -3,7 +3,7 @@ import math
 import pytest
 
 from gearlib import PARAMETER_NAMES, GearParameters
-from gearlib.parameters import parse_assignment
+from gearlib.model.parameters import parse_assignment
 
 CHOICES = ("damping_form", "friction_torque_sign", "friction_load_sharing", "sliding_velocity_source")
 NUMERIC = [n for n in PARAMETER_NAMES if n not in CHOICES]

@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.periodic import ParametricInstabilityError, periodic_steady_state
-from gearlib.simulation import simulate
-from gearlib.spectra import harmonic_amplitudes
+from gearlib.solvers.periodic import ParametricInstabilityError, periodic_steady_state
+from gearlib.solvers.simulation import simulate
+from gearlib.solvers.spectra import harmonic_amplitudes
 
 # Principal parametric resonance of the torsional mode with all damping but the motor law removed
 # (bearing stiffness pinned: the unstable speed depends on it).

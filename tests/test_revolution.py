@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.mesh import mean_mesh_stiffness, mesh_damping_coefficient
-from gearlib.periodic import ParametricInstabilityError, periodic_steady_state
-from gearlib.revolution import (
+from gearlib.model.mesh import mean_mesh_stiffness, mesh_damping_coefficient
+from gearlib.solvers.periodic import ParametricInstabilityError, periodic_steady_state
+from gearlib.solvers.revolution import (
     PeriodClass,
     PropagatorCache,
     RevolutionMesh,
@@ -20,9 +20,9 @@ from gearlib.revolution import (
     revolution_steady_state,
     revolution_steady_states,
 )
-from gearlib.simulation import static_equilibrium
-from gearlib.studies import Response
-from gearlib.system import MeshCoefficients, gear_system
+from gearlib.solvers.simulation import static_equilibrium
+from gearlib.solvers.response import Response
+from gearlib.model.system import MeshCoefficients, gear_system
 
 P = GearParameters()
 Z = P.z_p
@@ -355,7 +355,7 @@ def test_batched_state_matrices_are_the_pointwise_ones():
                                   np.stack([sys_.state_matrix(c, reduced=False) for c in pointwise]))
     np.testing.assert_array_equal(sys_.mesh_force_rows(coeffs), np.stack([sys_.mesh_force_row(c) for c in pointwise]))
     # The pointwise fallback (a function whose code builds no `array`) gives the same.
-    from gearlib.system import _numeric_functions
+    from gearlib.model.system import _numeric_functions
 
     fn = _numeric_functions().A_reduced
     np.testing.assert_array_equal(sys_._evaluate_many(lambda *a: fn(*a), coeffs), sys_.state_matrices(coeffs))

@@ -2,15 +2,15 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters
-from gearlib.friction import friction_factors
-from gearlib.geometry import gear_geometry
-from gearlib.modal import modal_analysis
-from gearlib.periodic import periodic_steady_state
-from gearlib.scorecard import (
+from gearlib.model.friction import friction_factors
+from gearlib.model.geometry import gear_geometry
+from gearlib.solvers.modal import modal_analysis
+from gearlib.solvers.periodic import periodic_steady_state
+from gearlib.studies.scorecard import (
     BASES, FIGURE_VERDICTS, FIGURES, PAPER, figure_verdicts, fitted_modes, score_rows, structurally_zero_dofs, verdict,
 )
-from gearlib.simulation import simulate
-from gearlib.variants import VARIANTS, friction_variant_study
+from gearlib.solvers.simulation import simulate
+from gearlib.studies.variants import VARIANTS, friction_variant_study
 
 # Regression pins: a change that silently moves a number across a verdict boundary fails here.
 EXPECTED_VERDICTS = {
@@ -165,8 +165,8 @@ def test_no_linear_variant_reproduces_the_paper():
 def test_the_stored_fit_fact_is_the_fit():
     """fitted_modes takes "the defaults are the fit of DEFAULT_FIT_MODES" as a fact instead of
     refitting on every call; the real fit must give exactly that."""
-    from gearlib.identification import DEFAULT_FIT_MODES
-    from gearlib.scorecard import _NOT_IN_THE_FIT, _bearing_fit
+    from gearlib.studies.identification import DEFAULT_FIT_MODES
+    from gearlib.studies.scorecard import _NOT_IN_THE_FIT, _bearing_fit
 
     d = GearParameters()
     k_bx, k_by, modes = _bearing_fit(d)
@@ -184,7 +184,7 @@ def test_the_stored_fit_fact_is_the_fit():
 
 
 def test_friction_figure_checks_quote_a_force_in_newtons_and_a_torque_in_newton_metres():
-    from gearlib.mesh import static_mesh_load
+    from gearlib.model.mesh import static_mesh_load
 
     p = GearParameters()
     found = {f["figure"]: f["reason"] for f in figure_verdicts(p)}

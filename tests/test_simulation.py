@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.simulation import SimulationError, simulate, static_equilibrium
-from gearlib.spectra import harmonic_amplitudes
-from gearlib.system import bearing_damping, gear_system
+from gearlib.solvers.simulation import SimulationError, simulate, static_equilibrium
+from gearlib.solvers.spectra import harmonic_amplitudes
+from gearlib.model.system import bearing_damping, gear_system
 
 from .test_periodic import UNSTABLE
 

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from gearlib.spectra import amplitude_spectrum, harmonic_amplitudes, peak_amplitude
+from gearlib.solvers.spectra import amplitude_spectrum, harmonic_amplitudes, peak_amplitude
 
 
 def test_known_signal_amplitudes():

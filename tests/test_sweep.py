@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from gearlib import GearParameters, modal_analysis
-from gearlib.periodic import floquet_multipliers, periodic_steady_state
-from gearlib.sweep import resonance_speeds, speed_sweep, stability_map
+from gearlib.solvers.periodic import floquet_multipliers, periodic_steady_state
+from gearlib.studies.sweep import resonance_speeds, speed_sweep, stability_map
 
 from .figure_checks import measured_mesh_period
 

@@ -1,4 +1,4 @@
-"""Potential-energy tooth-pair stiffness with a root crack (gearlib.tooth_stiffness).
+"""Potential-energy tooth-pair stiffness with a root crack (gearlib.model.tooth_stiffness).
 
 Sources of the checks (full references in the module docstring):
 
@@ -19,11 +19,10 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 
 from gearlib import GearParameters, gear_geometry
-from gearlib.tooth_stiffness import (
+from gearlib.model.iso6336 import iso6336_single_pair_stiffness, iso6336_stiffness
+from gearlib.model.tooth_stiffness import (
     Crack,
     ToothProperties,
-    iso6336_single_pair_stiffness,
-    iso6336_stiffness,
     max_crack_depth,
     pair_stiffness,
     pe_mesh_stiffness,

@@ -180,7 +180,7 @@ def figure_legend(fig: Figure, handles: list[Any], labels: list[str] | None = No
 
     With constrained layout the panels make room for it; in a figure with fixed margins it sits at
     the figure's edge, in the margin the caller left for it. The entries are kept on the legend as
-    ``gearlib_entries`` (handle, label) pairs (:mod:`gearlib.figures.paper_figures` filters them when
+    ``gearlib_entries`` (handle, label) pairs (:mod:`gearlib.course_kit` filters them when
     it keeps some panels only).
     """
     if labels is None:

@@ -1,8 +1,8 @@
 """Figures of the chapter "A cracked tooth": the tooth-pair stiffness, the cracked mesh, the signal over
 a revolution, its sidebands and the condition indicators against crack depth.
 
-Each figure draws results computed elsewhere (:mod:`gearlib.cracked_tooth`, :mod:`gearlib.revolution`,
-:mod:`gearlib.tooth_stiffness`); nothing of the model is computed here.
+Each figure draws results computed elsewhere (:mod:`gearlib.studies.cracked_tooth`, :mod:`gearlib.solvers.revolution`,
+:mod:`gearlib.model.tooth_stiffness`); nothing of the model is computed here.
 """
 
 from __future__ import annotations
@@ -12,17 +12,18 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..cracked_tooth import CrackedMesh, CrackSweep
-from ..geometry import gear_geometry
-from ..revolution import RevolutionSteadyState
-from ..tooth_stiffness import iso6336_single_pair_stiffness
+from ..studies.cracked_tooth import CrackedMesh, CrackSweep
+from ..model.geometry import gear_geometry
+from ..solvers.revolution import RevolutionSteadyState
+from ..model.iso6336 import iso6336_single_pair_stiffness
 from ._style import (
-    CASE_STYLES, COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, new_figure, styled,
+    CASE_STYLES, COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, new_axes, new_figure,
+    styled,
 )
 
 __all__ = [
     "pair_stiffness_figure", "cracked_mesh_stiffness_figure", "revolution_signal_figure",
-    "sideband_figure", "crack_indicator_figure",
+    "sideband_figure", "crack_indicator_figure", "crack_difference_figure",
 ]
 
 #: Colours of successive crack depths (Okabe-Ito; with the line styles readable in greyscale).
@@ -46,7 +47,7 @@ def pair_stiffness_figure(meshes: Sequence[CrackedMesh], n_points: int = 200) ->
     The legend is under the plot.
     """
     if not meshes:
-        raise ValueError("meshes must be a non-empty sequence of CrackedMesh (gearlib.cracked_tooth.cracked_mesh)")
+        raise ValueError("meshes must be a non-empty sequence of CrackedMesh (gearlib.studies.cracked_tooth.cracked_mesh)")
     p = meshes[0].mesh.params
     g = gear_geometry(p)
     rho = np.linspace(g.ac, g.ac + g.path_length, n_points)
@@ -72,10 +73,10 @@ def cracked_mesh_stiffness_figure(healthy: CrackedMesh, cracked: CrackedMesh, n_
                                   samples_per_period: int = 200) -> Figure:
     """Mesh stiffness K_m over the first ``n_periods`` mesh periods of a revolution, healthy and cracked
     (the cracked tooth enters at t = 0), with the paper's constant-pair wave for reference."""
-    from ..mesh import mesh_stiffness
+    from ..model.mesh import mesh_stiffness
 
     p = healthy.mesh.params
-    T = gear_geometry(p).mesh_period
+    T = healthy.mesh.time_base.mesh_period
     t = (np.arange(n_periods * samples_per_period) + 0.5) * T / samples_per_period
     fig, ax = new_figure(1, 1, figsize=(FIGURE_WIDTH_IN, 4.0))
     ax.plot(t / T, mesh_stiffness(t, p) / 1e6, color=COLORS["paper"], lw=1.2, ls=":", label=r"paper: $n\,k_{pair}$")
@@ -93,7 +94,7 @@ def revolution_signal_figure(healthy: RevolutionSteadyState, cracked: Revolution
     """A DOF's steady acceleration over one pinion revolution, healthy and cracked, and their difference."""
     t0, a0 = healthy.revolution_series(dof)
     t1, a1 = cracked.revolution_series(dof)
-    T = gear_geometry(healthy.params).mesh_period
+    T = healthy.time_base.mesh_period
     fig, (top, bottom) = new_figure(2, 1, figsize=(FIGURE_WIDTH_IN, 5.6), sharex=True)
     top.plot(t0 / T, a0, color=COLORS["without"], lw=1.0, label="healthy")
     top.plot(t1 / T, a1, color=COLORS["with"], lw=0.9, ls=CASE_STYLES["with"], label="cracked")
@@ -142,4 +143,21 @@ def crack_indicator_figure(sweep: CrackSweep, names: Sequence[str] = ("rms", "ku
         ax.set_title(titles[name])
     axes[-1, 0].set_xlabel("crack depth $q$ (mm)")
     legend_off_data(axes[0, 0], where="upper", ncols=3)
+    return fig
+
+
+@styled
+def crack_difference_figure(healthy: RevolutionSteadyState, cracked: RevolutionSteadyState, dof: str = "y_p") -> Figure:
+    """What the crack adds to the signal over a revolution, and its FM4 and
+    sideband index next to the healthy gear's (from :meth:`RevolutionSteadyState.indicators`)."""
+    t, a0 = healthy.revolution_series(dof)
+    _, a1 = cracked.revolution_series(dof)
+    T = healthy.time_base.mesh_period
+    ind = cracked.indicators(dof)
+    fig, ax = new_axes(figsize=(FIGURE_WIDTH_IN, 3.4))
+    ax.plot(t / T, a1 - a0, color=COLORS["with"], lw=1.0)
+    ax.set_xlabel(LABELS["t_T"])
+    ax.set_ylabel("$\\ddot y_p$: cracked $-$\nhealthy (m/s$^2$)")
+    # Two lines: one would be wider than the column at 12 pt.
+    ax.set_title(f"FM4 {ind.fm4:.1f}, RMS {ind.rms:.0f} m/s$^2$\nsideband index {ind.sideband_index:.2f} m/s$^2$")
     return fig

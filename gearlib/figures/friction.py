@@ -1,7 +1,7 @@
 """Figures of the chapter "Sliding friction": arms, sliding velocity, friction force/torques, power.
 
 All curves are on the nominal motion over whole mesh periods, with a constant reference mesh load
-(by default the static load N = T_g / r_bg, see :func:`gearlib.mesh.static_mesh_load`). The force and torque
+(by default the static load N = T_g / r_bg, see :func:`gearlib.model.mesh.static_mesh_load`). The force and torque
 curves are the paper's Figs. 3a and 3b.
 """
 
@@ -17,17 +17,17 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from numpy.typing import NDArray
 
-from ..friction import (
+from ..model.friction import (
     friction_arms,
     friction_coefficients,
     friction_force,
     friction_torques,
     sliding_velocity,
 )
-from ..geometry import gear_geometry
-from ..mesh import contact_positions, mesh_segments, static_mesh_load, switching_times
-from ..parameters import GearParameters
-from ..system import friction_power
+from ..model.geometry import gear_geometry
+from ..model.mesh import contact_positions, mesh_segments, static_mesh_load, switching_times
+from ..model.parameters import GearParameters
+from ..model.system import as_system, friction_power
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, fixed_margin_figure, new_axes, new_figure, styled
 
 __all__ = [
@@ -50,7 +50,7 @@ def _time(p: GearParameters, n_periods: float, n: int = 2001) -> tuple[NDArray[n
     """Time grid over ``n_periods`` mesh periods that contains both sides of every switching instant."""
     if n_periods <= 0:
         raise ValueError(f"n_periods={n_periods!r} is invalid: must be > 0")
-    T = gear_geometry(p).mesh_period
+    T = as_system(p).time_base.mesh_period
     t_end = n_periods * T
     # Stop just short of the end: at a whole period the arms wrap back to the start values.
     t = np.append(np.linspace(0.0, t_end, int(n * n_periods), endpoint=False), t_end * (1.0 - 1e-9))
@@ -75,7 +75,7 @@ def _break_at_periods(t: NDArray[np.float64], T: float, *arrays: NDArray[np.floa
 def _pitch_times(p: GearParameters) -> list[float]:
     """Instants in the first mesh period at which a pair rolls through the pitch point, s.
 
-    :func:`gearlib.mesh.mesh_segments` splits the period at the ends of double contact and at the
+    :func:`gearlib.model.mesh.mesh_segments` splits the period at the ends of double contact and at the
     pitch-point crossings; a split where the number of pairs does not change is a pitch crossing.
     """
     segs = mesh_segments(p)
@@ -84,7 +84,7 @@ def _pitch_times(p: GearParameters) -> list[float]:
 
 def _pitch_marks(ax: Axes, p: GearParameters, n_periods: float) -> None:
     """Vertical dotted lines where a pair passes the pitch point, and shading of double contact."""
-    T = gear_geometry(p).mesh_period
+    T = as_system(p).time_base.mesh_period
     first = True
     for k in range(int(np.ceil(n_periods))):
         for s in mesh_segments(p):

@@ -1,6 +1,6 @@
 """Figures and tables of the chapter "The gear pair": Table 1 and a drawn meshing schematic (Fig. 1).
 
-Drawing frame (the one of :mod:`gearlib.geometry` and :mod:`gearlib.friction`): the line of action is
+Drawing frame (the one of :mod:`gearlib.model.geometry` and :mod:`gearlib.model.friction`): the line of action is
 the y axis, from N1 (tangent point on the pinion's base circle, at the origin) to N2; x is
 perpendicular to it, pointing from the pinion's centre towards N1. Then the pinion's centre is
 O1 = (-r_bp, 0), the gear's O2 = (r_bg, N1N2), and a contact point with pinion arm rho_p sits at
@@ -17,11 +17,11 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Rectangle
 
-from ..geometry import gear_geometry
-from ..mesh import contact_positions
-from ..friction import friction_arms
+from ..model.geometry import gear_geometry
+from ..model.mesh import contact_positions
+from ..model.friction import friction_arms
 from ..paper import PAPER
-from ..parameters import GearParameters
+from ..model.parameters import GearParameters
 from ._style import COLORS, FIGURE_WIDTH_IN, figure_legend, new_axes, new_figure, styled
 
 __all__ = ["parameter_table", "geometry_table", "meshing_schematic"]

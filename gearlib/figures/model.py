@@ -1,7 +1,7 @@
 """Figures of the chapter on the equations of motion: the 6-DOF model drawn, and the friction power.
 
 :func:`six_dof_schematic` draws the lumped model of the paper's Fig. 4 (after Mohammed & Rantatalo
-2016) in the sign conventions of :mod:`gearlib.friction` and :mod:`gearlib.equations`: the line of
+2016) in the sign conventions of :mod:`gearlib.model.friction` and :mod:`gearlib.model.equations`: the line of
 action is the y axis (from N1 to N2, drawn upwards), x is perpendicular to it (from the pinion's
 centre towards N1), each wheel's angle is positive in its own sense of rotation (the pinion
 counter-clockwise, the gear clockwise, so that both move the contact point towards +y).
@@ -19,8 +19,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 from numpy.typing import ArrayLike
 
-from ..geometry import gear_geometry
-from ..parameters import GearParameters
+from ..model.geometry import gear_geometry
+from ..model.parameters import GearParameters
 from ._style import COLORS, FIGURE_WIDTH_IN, new_axes, styled
 
 __all__ = ["six_dof_schematic"]

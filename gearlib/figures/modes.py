@@ -1,8 +1,8 @@
 """Figures of the chapter on the linear modes: modal table, frequency responses (the paper's Figs. 5
 and 6) and the natural frequencies against the bearing stiffness.
 
-Everything is computed by the studies :func:`gearlib.studies.mean_system_response` and
-:func:`gearlib.studies.bearing_stiffness_scan` on the mean system (K_m = eps k_pair, no friction);
+Everything is computed by the studies :func:`gearlib.studies.modal_studies.mean_system_response` and
+:func:`gearlib.studies.modal_studies.bearing_stiffness_scan` on the mean system (K_m = eps k_pair, no friction);
 these functions only arrange and draw their results.
 """
 
@@ -19,11 +19,10 @@ from matplotlib.ticker import AutoMinorLocator, MaxNLocator
 from matplotlib.transforms import blended_transform_factory
 from numpy.typing import NDArray
 
-from ..equations import DOF_NAMES
-from ..geometry import gear_geometry
-from ..modal import ModalAnalysis
+from ..model.equations import DOF_NAMES
+from ..solvers.modal import ModalAnalysis
 from ..paper import PAPER
-from ..studies import MeanSystemResponse, StiffnessScan
+from ..studies.modal_studies import MeanSystemResponse, StiffnessScan
 from ._style import COLORS, FIGURE_DPI, FIGURE_WIDTH_IN, LABELS, figure_legend, log_axis, new_axes, styled
 
 __all__ = ["modal_table", "frequency_response_figure", "modes_vs_bearing_stiffness_figure"]
@@ -52,7 +51,7 @@ def _clean(x: float, digits: int) -> float:
 
 
 def modal_table(ma: ModalAnalysis) -> str:
-    """The modes of a :class:`~gearlib.modal.ModalAnalysis` as a fixed-width text table.
+    """The modes of a :class:`~gearlib.solvers.modal.ModalAnalysis` as a fixed-width text table.
 
     Columns: mode number, undamped natural frequency (Hz, 0.1 Hz), damping ratio (3 decimals),
     dominant DOF and its share of the mode's kinetic energy (%). A last line gives the real roots
@@ -129,7 +128,7 @@ def frequency_response_figure(
 ) -> Figure:
     """Response of the mean system to a harmonic unit mesh force (the paper's Fig. 5 or Fig. 6).
 
-    ``study`` is :func:`gearlib.studies.mean_system_response`. Top: |y_p|, |y_g| per N; below it (if
+    ``study`` is :func:`gearlib.studies.modal_studies.mean_system_response`. Top: |y_p|, |y_g| per N; below it (if
     ``rotations``): |theta_p|, |theta_g| per N, both on a log scale against the frequency (Hz).
     Marked: our natural frequencies (numbered above the plot; x modes sparsely dotted), the paper's
     two reported frequencies, GMF and 2xGMF. The x responses are zero in the mean system (no friction
@@ -147,7 +146,7 @@ def frequency_response_figure(
     fig, axes, tab = _frf_layout(fig, 2 if rotations else 1, show_table, legend, figsize)
     unit_t, unit_r = _UNITS[quantity]
     panels = [(axes[0], ("y_p", "y_g"), unit_t)] + ([(axes[1], ("theta_p", "theta_g"), unit_r)] if rotations else [])
-    gmf = gear_geometry(study.params).gmf_hz
+    gmf = study.time_base.gmf_hz
     width_in = _plot_width_in(fig, axes[0])
     rows = 1
     for ax, dofs, unit in panels:
@@ -260,7 +259,7 @@ def _marker_proxies() -> list[Line2D]:
 def modes_vs_bearing_stiffness_figure(scan: StiffnessScan, *, ax: Axes | None = None) -> Figure:
     """Natural frequencies of the mean system against the bearing stiffness k_b = k_bx = k_by.
 
-    ``scan`` is :func:`gearlib.studies.bearing_stiffness_scan` along k_bx = k_by. Each mode is drawn
+    ``scan`` is :func:`gearlib.studies.modal_studies.bearing_stiffness_scan` along k_bx = k_by. Each mode is drawn
     as a point coloured by its dominant DOF (open: a rotation), the modes of the same rank joined by a
     thin line. The paper's two reported frequencies are horizontal grey lines; the base parameters' own
     k_bx and k_by are dotted vertical lines. The legend (dominant DOF) is under the axes.

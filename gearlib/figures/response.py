@@ -1,8 +1,8 @@
 """Figures of the chapters "Time response" and "Spectra" (the paper's Figs. 7-11).
 
-Every function takes results of the solvers -- a :class:`gearlib.simulation.TimeResponse` from
-:func:`gearlib.simulation.simulate` or a :class:`gearlib.periodic.SteadyState` from
-:func:`gearlib.periodic.periodic_steady_state` -- and returns a Matplotlib ``Figure``. A steady
+Every function takes results of the solvers -- a :class:`gearlib.solvers.simulation.TimeResponse` from
+:func:`gearlib.solvers.simulation.simulate` or a :class:`gearlib.solvers.periodic.SteadyState` from
+:func:`gearlib.solvers.periodic.periodic_steady_state` -- and returns a Matplotlib ``Figure``. A steady
 state is one mesh period long; it is repeated to show several periods. From a time response, the
 steady-state part is its last whole mesh periods (:meth:`TimeResponse.steady_window`).
 
@@ -20,12 +20,11 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
-from ..equations import DOF_NAMES
-from ..geometry import gear_geometry
-from ..periodic import SteadyState
+from ..model.equations import DOF_NAMES
+from ..solvers.periodic import SteadyState
 from ..paper import PAPER
-from ..simulation import TimeResponse
-from ..studies import Response
+from ..solvers.simulation import TimeResponse
+from ..solvers.response import Response
 from matplotlib.lines import Line2D
 
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, new_axes, new_figure, styled
@@ -39,7 +38,7 @@ __all__ = [
     "message_figure",
 ]
 
-Result = Response  # a SteadyState or a TimeResponse (gearlib.studies.Response)
+Result = Response  # a SteadyState or a TimeResponse (gearlib.solvers.response.Response)
 MS = 1e3  # s -> ms
 _DOF_LABEL = {"y_p": LABELS["a_y"], "x_p": LABELS["a_x"]}
 _DOF_SHORT = {"y_p": "Y", "x_p": "X"}
@@ -155,7 +154,7 @@ def _paper_handles(drawn: dict[bool, list[Axes]]) -> list[Line2D]:
     """Legend entries of the paper's amplitude lines that were drawn (``drawn``: "lower bound" flag,
     as :func:`_paper_band` gives it -> the panels that drew such a line): a kind not drawn is not
     listed, and each entry names its panels (``gearlib_axes``), so that a figure cut down to some
-    panels (:mod:`gearlib.figures.paper_figures`) keeps only the entries it still draws."""
+    panels (:mod:`gearlib.course_kit`) keeps only the entries it still draws."""
     kinds = ((False, "--", 1.0, "paper's amplitude"), (True, ":", 1.2, "paper: lower bound"))
     handles = []
     for bound, ls, lw, label in kinds:
@@ -276,7 +275,7 @@ def periodic_check_figure(
     if not isinstance(run, TimeResponse) or not isinstance(steady, SteadyState):
         raise ValueError("periodic_check_figure needs a TimeResponse and a SteadyState")
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
-    T = gear_geometry(run.params).mesh_period
+    T = run.time_base.mesh_period
     sl = run.steady_window(n_periods)
     t_run = run.t[sl.start:sl.stop + 1]
     k0 = math.floor(t_run[0] / T + 1e-9)
@@ -325,7 +324,7 @@ def spectrum_figure(
     n_periods, dofs, orders = _check_periods(n_periods), _check_dofs(dofs), _check_orders(orders)
     if exact is not None and (len(exact) != 2 or not all(isinstance(s, SteadyState) for s in exact)):
         raise ValueError("exact must be a pair (SteadyState without friction, SteadyState with friction)")
-    gmf = gear_geometry(cases[0].params).gmf_hz
+    gmf = cases[0].time_base.gmf_hz
     f_max = (orders + 0.5) * gmf if f_max_hz is None else float(f_max_hz)
     if not (math.isfinite(f_max) and f_max > 0):
         raise ValueError(f"f_max_hz={f_max_hz!r} is out of range: valid range is (0, inf) Hz")
@@ -375,7 +374,7 @@ def harmonic_bars_figure(
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
     dofs, orders = _check_dofs(dofs), _check_orders(orders)
-    gmf = gear_geometry(cases[0].params).gmf_hz
+    gmf = cases[0].time_base.gmf_hz
     fig, axes = new_figure(len(dofs), 1, figsize=(FIGURE_WIDTH_IN, 2.7 * len(dofs) + (1.6 if paper else 1.0)),
                            fig=fig, squeeze=False)
     axes = axes[:, 0]

@@ -23,8 +23,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..geometry import gear_geometry
-from ..periodic import SteadyState
+from ..solvers.periodic import SteadyState
 from ._style import CASE_STYLES, COLORS, FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from .response import (
     _PLAIN,
@@ -76,7 +75,7 @@ class TimeResponseView:
     n_periods : int
         Mesh periods shown (>= 1).
     dofs : sequence of str
-        Degrees of freedom, one panel each (names of :data:`gearlib.equations.DOF_NAMES`).
+        Degrees of freedom, one panel each (names of :data:`gearlib.model.equations.DOF_NAMES`).
     paper : bool
         Draw the paper's reported peaks as grey lines at +/- the value (dotted where the paper gives
         only a lower bound).
@@ -104,8 +103,8 @@ class TimeResponseView:
     def update(self, without: Result, with_: Result) -> Figure:
         """Show ``without`` (mu0 = 0) and ``with_`` (friction); returns the view's figure.
 
-        Each is a :class:`~gearlib.periodic.SteadyState` (one period, repeated) or a
-        :class:`~gearlib.simulation.TimeResponse` (its last ``n_periods`` mesh periods).
+        Each is a :class:`~gearlib.solvers.periodic.SteadyState` (one period, repeated) or a
+        :class:`~gearlib.solvers.simulation.TimeResponse` (its last ``n_periods`` mesh periods).
         """
         cases = (_check_result(without, "without"), _check_result(with_, "with_"))
         paper_handle = None
@@ -175,7 +174,7 @@ class SpectrumView:
         for name, res in zip(("without", "with_"), cases):
             if not isinstance(res, SteadyState):
                 raise ValueError(f"{name} must be a SteadyState (exact harmonics), got {type(res).__name__}")
-        gmf = gear_geometry(without.params).gmf_hz
+        gmf = without.time_base.gmf_hz
         for ax, dof, pair in zip(self.axes, self.dofs, self._lines):
             top = 0.0
             for col, (res, coll) in enumerate(zip(cases, pair)):

@@ -1,16 +1,16 @@
 """Tables and figures of the chapters "Scorecard" and "What the paper leaves out".
 
 The tables are Markdown strings (for ``IPython.display.Markdown``): :func:`scorecard_table` renders
-the rows of :func:`gearlib.scorecard.score_rows`, :func:`figure_table` the figure
-verdicts of :func:`gearlib.scorecard.figure_verdicts` and :func:`variant_table` the results of
-:func:`gearlib.variants.friction_variant_study`. The figures compare our numbers with the paper's
+the rows of :func:`gearlib.studies.scorecard.score_rows`, :func:`figure_table` the figure
+verdicts of :func:`gearlib.studies.scorecard.figure_verdicts` and :func:`variant_table` the results of
+:func:`gearlib.studies.variants.friction_variant_study`. The figures compare our numbers with the paper's
 (:func:`paper_vs_ours_figure`), show what the paper's two frequencies say about the bearing stiffness
 (:func:`identification_figure`), how two damping assumptions move the Y response
 (:func:`damping_assumption_figure`), and one variant's steady state next to the paper's numbers
 (:func:`variant_response_figure`, also the widget's figure).
 
-The figures draw the results of studies (:func:`gearlib.identification.identification_study`,
-:func:`gearlib.studies.damping_study`); nothing of the model is computed in this module.
+The figures draw the results of studies (:func:`gearlib.studies.identification.identification_study`,
+:func:`gearlib.studies.comparison.damping_study`); nothing of the model is computed in this module.
 """
 
 from __future__ import annotations
@@ -25,13 +25,12 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from ..equations import DOF_NAMES
-from ..geometry import gear_geometry
-from ..identification import IdentificationStudy
-from ..periodic import SteadyState
+from ..model.equations import DOF_NAMES
+from ..studies.identification import IdentificationStudy
+from ..solvers.periodic import SteadyState
 from ..paper import PAPER
-from ..scorecard import BASES, ScoreRow
-from ..studies import DampingStudy
+from ..studies.scorecard import BASES, ScoreRow
+from ..studies.comparison import DampingStudy
 from ._style import (
     CASE_STYLES,
     COLORS,
@@ -89,13 +88,13 @@ def _cell(text: str) -> str:
 def _check_rows(rows: Sequence[ScoreRow]) -> list[ScoreRow]:
     rows = list(rows)
     if not rows or not all(isinstance(r, ScoreRow) for r in rows):
-        raise ValueError("rows must be a non-empty sequence of ScoreRow (from gearlib.scorecard.score_rows)")
+        raise ValueError("rows must be a non-empty sequence of ScoreRow (from gearlib.studies.scorecard.score_rows)")
     return rows
 
 
 def scorecard_table(rows: Sequence[ScoreRow], basis: str | None = None) -> str:
-    """A Markdown table, one line per :class:`~gearlib.scorecard.ScoreRow` (only those of ``basis``,
-    one of :data:`gearlib.scorecard.BASES`, when given).
+    """A Markdown table, one line per :class:`~gearlib.studies.scorecard.ScoreRow` (only those of ``basis``,
+    one of :data:`gearlib.studies.scorecard.BASES`, when given).
 
     Columns: quantity, the paper's value, ours, ours / paper ("--" where the paper's value is 0),
     verdict, reason. Numbers are rounded to about four significant digits.
@@ -119,7 +118,7 @@ def scorecard_table(rows: Sequence[ScoreRow], basis: str | None = None) -> str:
 
 
 def figure_table(figures: Sequence[dict[str, Any]], *, links: bool = True) -> str:
-    """A Markdown table of the paper's figures (:func:`gearlib.scorecard.figure_verdicts`): what the paper
+    """A Markdown table of the paper's figures (:func:`gearlib.studies.scorecard.figure_verdicts`): what the paper
     says each shows, the chapter that redraws it, the computed verdict and what was found.
 
     With ``links=True`` the chapter is a MyST ``{doc}`` link (render the output with the cell
@@ -129,7 +128,7 @@ def figure_table(figures: Sequence[dict[str, Any]], *, links: bool = True) -> st
     keys = ("figure", "paper_says", "chapter", "shape", "reason")
     if not figures or not all(isinstance(f, dict) and all(k in f for k in keys) for f in figures):
         raise ValueError(f"figures must be a non-empty list of dicts with keys {', '.join(keys)} "
-                         "(from gearlib.scorecard.figure_verdicts)")
+                         "(from gearlib.studies.scorecard.figure_verdicts)")
     lines = ["| paper figure | the paper says | chapter | verdict | found here |", "| --- | --- | --- | --- | --- |"]
     for f in figures:
         title = _CHAPTER_TITLES.get(f["chapter"], f["chapter"])
@@ -140,7 +139,7 @@ def figure_table(figures: Sequence[dict[str, Any]], *, links: bool = True) -> st
 
 
 def variant_table(results: Sequence[Any]) -> str:
-    """A Markdown table of :func:`gearlib.variants.friction_variant_study` results, paper first.
+    """A Markdown table of :func:`gearlib.studies.variants.friction_variant_study` results, paper first.
 
     Columns: variant, method, Y peak without -> with friction and their ratio, Y at 3 x GMF without ->
     with, X at GMF with friction, and whether the paper's pattern is reproduced.
@@ -284,7 +283,7 @@ _MODE_STYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)))
 def identification_figure(study: IdentificationStudy, *, fig: Figure | None = None) -> Figure:
     """What the paper's two reported frequencies say about the bearing stiffness it does not give.
 
-    ``study`` is :func:`gearlib.identification.identification_study`. Top: the five natural
+    ``study`` is :func:`gearlib.studies.identification.identification_study`. Top: the five natural
     frequencies of the mean system against k_by at the fixed k_bx (log axes), with the paper's two
     frequencies, the interlacing bound on the highest mode and the book's k_by (legend above).
     Bottom: the highest natural frequency over the square (k_bx, k_by) grid, its smallest value
@@ -333,7 +332,7 @@ def identification_figure(study: IdentificationStudy, *, fig: Figure | None = No
 def damping_assumption_figure(study: DampingStudy, *, fig: Figure | None = None) -> Figure:
     """The Y response against the assumed mesh damping ratio, for each damping form, with the paper's.
 
-    ``study`` is :func:`gearlib.studies.damping_study`. Top: peak Y acceleration; bottom: Y amplitude
+    ``study`` is :func:`gearlib.studies.comparison.damping_study`. Top: peak Y acceleration; bottom: Y amplitude
     at 3 x GMF; solid without friction (mu0 = 0), dashed with the study's mu0. Grey: the paper's
     values (dotted: its "more than twice" lower bound). Points without a stable steady state are left
     out (gaps in the lines). The legend is under the panels.
@@ -391,7 +390,7 @@ def variant_response_figure(
     """
     if not isinstance(without, SteadyState) or not isinstance(with_, SteadyState):
         raise ValueError("variant_response_figure needs two SteadyState results (without, with friction)")
-    g = gear_geometry(without.params)
+    T = without.time_base.mesh_period
     fig, axes = new_figure(4, 1, figsize=(FIGURE_WIDTH_IN, 8.6), fig=fig)
     k = np.arange(1, 4)
     width = 0.22
@@ -400,7 +399,7 @@ def variant_response_figure(
         ax, bx = axes[2 * row], axes[2 * row + 1]
         notes, top = [], 0.0
         for res, case in ((without, "without"), (with_, "with")):
-            t = np.append(res.t, g.mesh_period) / g.mesh_period
+            t = np.append(res.t, T) / T
             a = np.append(res.acceleration[i], res.acceleration[i, 0])
             mu = res.params.mu0
             ax.plot(t, a, color=COLORS[case], ls=CASE_STYLES[case], lw=1.4, label=f"μ₀ = {mu:g}: peak {res.peak[i]:.0f}")

@@ -6,9 +6,9 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ..geometry import gear_geometry
-from ..mesh import mean_mesh_stiffness, mesh_segments, mesh_stiffness, switching_times
-from ..parameters import GearParameters
+from ..model.geometry import gear_geometry
+from ..model.mesh import mean_mesh_stiffness, mesh_segments, mesh_stiffness, switching_times
+from ..model.parameters import GearParameters
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, new_axes, styled
 
 __all__ = ["mesh_stiffness_figure"]

@@ -1,8 +1,8 @@
 """Figures of the chapter "Beyond the paper": periodic orbit check, Floquet multipliers, order plot,
 stability chart.
 
-Every function takes results of :mod:`gearlib.periodic`, :mod:`gearlib.simulation` or
-:mod:`gearlib.sweep` (and an optional ``ax``/``fig``) and returns the Figure; nothing is solved here.
+Every function takes results of :mod:`gearlib.solvers.periodic`, :mod:`gearlib.solvers.simulation` or
+:mod:`gearlib.studies.sweep` (and an optional ``ax``/``fig``) and returns the Figure; nothing is solved here.
 """
 
 from __future__ import annotations
@@ -16,10 +16,10 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
-from ..equations import DOF_NAMES
-from ..periodic import SteadyState
-from ..simulation import TimeResponse
-from ..sweep import SpeedSweep, StabilityMap
+from ..model.equations import DOF_NAMES
+from ..solvers.periodic import SteadyState
+from ..solvers.simulation import TimeResponse
+from ..studies.sweep import SpeedSweep, StabilityMap
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, log_axis, new_axes, new_figure, styled
 
 __all__ = [
@@ -159,7 +159,7 @@ def floquet_multipliers_figure(
 ) -> Figure:
     """Floquet multipliers in the complex plane with the unit circle (stability boundary).
 
-    ``multipliers``: a :class:`~gearlib.periodic.SteadyState`, an array of multipliers, or a dict
+    ``multipliers``: a :class:`~gearlib.solvers.periodic.SteadyState`, an array of multipliers, or a dict
     label -> either of them (several parameter sets in one plot). The legend is above the plot, each
     set's label over its largest multiplier's modulus.
     """
@@ -207,7 +207,7 @@ def order_plot_figure(
 ) -> Figure:
     """Order plot: acceleration amplitude at k GMF over pinion speed, one panel per DOF (log scale).
 
-    ``resonances``: {k: speeds (rpm)} as from :func:`gearlib.sweep.resonance_speeds`; drawn as
+    ``resonances``: {k: speeds (rpm)} as from :func:`gearlib.studies.sweep.resonance_speeds`; drawn as
     vertical dotted lines in the colour of order k (only those inside the speed range). The legend is
     above the panels (a ``fig`` with fixed margins must leave it room at the top).
     ``operating_rpm``: a speed to mark (e.g. the paper's 1485 rpm). Speeds where the periodic orbit is

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 from IPython.display import Image, display
 from matplotlib.figure import Figure
 
-from ..parameters import GearParameters
+from ..model.parameters import GearParameters
 
 
 def show_figure(fig: Figure) -> None:

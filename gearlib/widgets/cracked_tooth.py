@@ -6,40 +6,22 @@ from typing import Any
 
 import ipywidgets as w
 import matplotlib.pyplot as plt
-from matplotlib.figure import Figure
 
-from ..cracked_tooth import cracked_mesh
-from ..figures._style import COLORS, FIGURE_WIDTH_IN, LABELS, new_axes, styled
-from ..figures.cracked_tooth import sideband_figure
-from ..geometry import gear_geometry
-from ..parameters import GearParameters
-from ..revolution import RevolutionSteadyState, revolution_steady_states
-from ..tooth_stiffness import ToothProperties, max_crack_depth
+from ..studies.cracked_tooth import cracked_mesh
+from .._lazy import deprecated_alias
+from ..figures.cracked_tooth import crack_difference_figure, sideband_figure
+from ..model.parameters import GearParameters
+from ..solvers.revolution import revolution_steady_states
+from ..model.tooth_stiffness import ToothProperties, max_crack_depth
 from ._base import RESTART_NOTE, show_figure, slider
 
-__all__ = ["crack_widget", "crack_figure"]
-
-
-@styled
-def crack_figure(healthy: RevolutionSteadyState, cracked: RevolutionSteadyState, dof: str = "y_p") -> Figure:
-    """The widget's figure: what the crack adds to the signal over a revolution, and its FM4 and
-    sideband index next to the healthy gear's (from :meth:`RevolutionSteadyState.indicators`)."""
-    t, a0 = healthy.revolution_series(dof)
-    _, a1 = cracked.revolution_series(dof)
-    T = gear_geometry(healthy.params).mesh_period
-    ind = cracked.indicators(dof)
-    fig, ax = new_axes(figsize=(FIGURE_WIDTH_IN, 3.4))
-    ax.plot(t / T, a1 - a0, color=COLORS["with"], lw=1.0)
-    ax.set_xlabel(LABELS["t_T"])
-    ax.set_ylabel("$\\ddot y_p$: cracked $-$\nhealthy (m/s$^2$)")
-    # Two lines: one would be wider than the column at 12 pt.
-    ax.set_title(f"FM4 {ind.fm4:.1f}, RMS {ind.rms:.0f} m/s$^2$\nsideband index {ind.sideband_index:.2f} m/s$^2$")
-    return fig
+__all__ = ["crack_widget"]
 
 
 def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | None = None) -> w.VBox:
     """Sliders for the crack depth (as a share of the crack model's limit) and ``mu0``; the figures are
-    :func:`crack_figure` and :func:`gearlib.figures.cracked_tooth.sideband_figure` of the pinion's Y
+    :func:`gearlib.figures.cracked_tooth.crack_difference_figure` and
+    :func:`gearlib.figures.cracked_tooth.sideband_figure` of the pinion's Y
     acceleration. Each move solves one revolution steady state (the healthy periods are cached)."""
     base = GearParameters() if base is None else base
     tooth = ToothProperties() if tooth is None else tooth
@@ -55,7 +37,7 @@ def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | No
         healthy, cracked = revolution_steady_states([cracked_mesh(p, 0.0, tooth=tooth).mesh,
                                                      cracked_mesh(p, q, tooth=tooth).mesh])
         status.value = f"crack depth q = {q * 1e3:.2f} mm of at most {limit * 1e3:.2f} mm"
-        figs = (crack_figure(healthy, cracked), sideband_figure(healthy, cracked, harmonics=2))
+        figs = (crack_difference_figure(healthy, cracked), sideband_figure(healthy, cracked, harmonics=2))
         with out:
             out.clear_output(wait=True)
             for fig in figs:
@@ -68,3 +50,7 @@ def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | No
     redraw()
     return w.VBox([w.VBox([depth, mu0], layout=w.Layout(width="auto")), status, out, w.HTML(RESTART_NOTE)])
 
+
+#: Former name of :func:`gearlib.figures.cracked_tooth.crack_difference_figure` (a figure belongs to
+#: the figures; removed in gearlib 0.3).
+crack_figure = deprecated_alias(crack_difference_figure, "gearlib.widgets.cracked_tooth.crack_figure")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import ipywidgets as w
 
 from ..figures.friction import friction_summary_figure
-from ..parameters import GearParameters
+from ..model.parameters import GearParameters
 from ._base import SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["friction_widget"]

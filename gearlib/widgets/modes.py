@@ -9,8 +9,8 @@ from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN
 from ..figures.modes import Quantity, frequency_response_figure, modal_table
-from ..studies import mean_system_response
-from ..parameters import GearParameters
+from ..studies.modal_studies import mean_system_response
+from ..model.parameters import GearParameters
 from ._base import FROM_LOG10, SLIDER_STYLE, log10_slider, parameter_widget, slider
 
 __all__ = ["modes_widget"]

@@ -1,6 +1,6 @@
 """Widgets of the chapters "Time response" and "Spectra".
 
-Both use the periodic solver (:func:`gearlib.periodic.periodic_steady_state`, about 7 ms per
+Both use the periodic solver (:func:`gearlib.solvers.periodic.periodic_steady_state`, about 7 ms per
 parameter set), never the time integration. Each redraw solves the steady state twice: once
 without friction (``mu0 = 0``) and once with the slider's ``mu0``.
 
@@ -9,7 +9,7 @@ The torque slider sets the pinion torque ``T_p``; the load torque follows it,
 (36 N m x 32.5/40.1 = 29.2 N m in Table 1) is kept.
 
 Some parameter sets have no stable periodic response (parametric resonance, e.g. little damping near
-1650 rpm): the solver raises :class:`gearlib.periodic.ParametricInstabilityError`, and the widget
+1650 rpm): the solver raises :class:`gearlib.solvers.periodic.ParametricInstabilityError`, and the widget
 shows that message in place of the figure.
 
 The figures are views (:mod:`gearlib.figures.response_views`): built once per widget, their data
@@ -27,9 +27,9 @@ from matplotlib.figure import Figure
 
 from ..figures.response import harmonic_bars_figure, message_figure
 from ..figures.response_views import SpectrumView, TimeResponseView
-from ..parameters import GearParameters
-from ..periodic import ParametricInstabilityError, SteadyState
-from ..studies import balance_load, friction_comparison
+from ..model.parameters import GearParameters
+from ..solvers.periodic import ParametricInstabilityError, SteadyState
+from ..studies.comparison import balance_load, friction_comparison
 from ._base import parameter_widget, slider
 
 __all__ = ["time_response_widget", "spectra_widget"]
@@ -47,7 +47,7 @@ def _controls(base: GearParameters) -> dict[str, w.ValueWidget]:
 def _steady_pair_widget(
     draw_pair: Callable[[SteadyState, SteadyState], Figure], base: GearParameters | None
 ) -> w.VBox:
-    """parameter_widget with the load following the motor torque (:func:`gearlib.studies.balance_load`)
+    """parameter_widget with the load following the motor torque (:func:`gearlib.studies.comparison.balance_load`)
     and the instability message (HTML above the figure)."""
     base = GearParameters() if base is None else base
     message = w.HTML()

@@ -9,8 +9,8 @@ from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.stiffness import mesh_stiffness_figure
-from ..parameters import GearParameters
-from ..geometry import valid_addendum_range
+from ..model.parameters import GearParameters
+from ..model.geometry import valid_addendum_range
 from ._base import FROM_LOG10, FROM_MM, log10_slider, parameter_widget, slider
 
 __all__ = ["stiffness_widget"]
@@ -26,7 +26,7 @@ def stiffness_widget(base: GearParameters | None = None, n_periods: int = 3) -> 
     """Sliders for the addendum ``h_a`` (mm), the pair stiffness ``k_pair`` (log10 of N/m) and ``n_p_rpm``.
 
     The addendum sets the contact ratio; its slider spans only the addenda the model accepts with
-    ``base``'s other dimensions (1 < eps < 2, :func:`gearlib.geometry.valid_addendum_range`; here
+    ``base``'s other dimensions (1 < eps < 2, :func:`gearlib.model.geometry.valid_addendum_range`; here
     0.75-1.59 mm), so no position of it is refused.
     """
     base = GearParameters() if base is None else base

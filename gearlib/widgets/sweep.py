@@ -1,8 +1,8 @@
 """Widget of the chapter "Beyond the paper": speed range and friction coefficient -> the order plot.
 
-The speed range is not a field of :class:`~gearlib.parameters.GearParameters`, so this builder wraps
+The speed range is not a field of :class:`~gearlib.model.parameters.GearParameters`, so this builder wraps
 :func:`gearlib.widgets._base.parameter_widget` (which owns ``mu0``) and redraws through the same
-``draw`` when the range slider moves. Each redraw is one :func:`gearlib.sweep.speed_sweep` of
+``draw`` when the range slider moves. Each redraw is one :func:`gearlib.studies.sweep.speed_sweep` of
 ``n_speeds`` periodic steady states (a few ms each) and the order plot.
 """
 
@@ -16,8 +16,8 @@ from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.sweep import order_plot_figure
-from ..parameters import GearParameters
-from ..sweep import resonance_speeds, speed_sweep
+from ..model.parameters import GearParameters
+from ..studies.sweep import resonance_speeds, speed_sweep
 from ._base import SLIDER_LAYOUT, SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["sweep_widget"]

@@ -1,6 +1,6 @@
 """Widget of the chapter "What the paper leaves out": pick a friction-model variant, move mu0.
 
-The dropdown lists the linear variants of :data:`gearlib.variants.VARIANTS` (those whose friction is
+The dropdown lists the linear variants of :data:`gearlib.studies.variants.VARIANTS` (those whose friction is
 piecewise affine in time, so the exact periodic solver applies: tens of milliseconds per solve). The
 nonlinear variants ("tanh", "actual-velocity") need a time integration of several seconds and are
 left out; the chapter runs them once. Each change solves the steady state twice, with mu0 = 0 and with
@@ -22,10 +22,10 @@ from matplotlib.figure import Figure
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.response import message_figure
 from ..figures.scorecard import variant_response_figure
-from ..parameters import GearParameters
-from ..periodic import ParametricInstabilityError
-from ..studies import friction_comparison
-from ..variants import VARIANTS
+from ..model.parameters import GearParameters
+from ..solvers.periodic import ParametricInstabilityError
+from ..studies.comparison import friction_comparison
+from ..studies.variants import VARIANTS
 from ._base import RESTART_NOTE, SLIDER_LAYOUT, SLIDER_STYLE, show_figure, slider
 
 __all__ = ["linear_variants", "variant_widget"]

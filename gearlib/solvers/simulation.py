@@ -2,7 +2,7 @@
 
 This is the paper's computation (it used MATLAB's ode15s): start from the static equilibrium and
 integrate through the transient. The right-hand side jumps at every switching instant, so the
-integration is restarted there (:func:`gearlib.mesh.switching_times`); between two switches the
+integration is restarted there (:func:`gearlib.model.mesh.switching_times`); between two switches the
 system is smooth and the Jacobian is the state matrix itself, which is passed to the stiff solvers.
 The full state (all six coordinates and their rates, angles as deviations phi = theta - omega t)
 is integrated, so the result holds every degree of freedom.
@@ -17,10 +17,10 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from .equations import DOF_NAMES
-from .mesh import switching_times
-from .parameters import GearParameters
-from .system import GearSystem, gear_system
+from ..model.mesh import switching_times
+from ..model.parameters import GearParameters
+from .response import DofAccess
+from ..model.system import GearSystem, Model, as_system
 
 __all__ = ["TimeResponse", "SimulationError", "simulate", "static_equilibrium"]
 
@@ -36,7 +36,7 @@ class SimulationError(RuntimeError):
 
 
 @dataclass(frozen=True)
-class TimeResponse:
+class TimeResponse(DofAccess):
     """Result of :func:`simulate`.
 
     Attributes
@@ -44,7 +44,7 @@ class TimeResponse:
     params : parameters it was computed from.
     t : sample times, s (uniform, ``samples_per_period`` per mesh period).
     displacement : (6, n_t) phi_p, phi_g (rad, deviation from the nominal rotation), y_p, y_g, x_p,
-        x_g (m), in :data:`gearlib.equations.DOF_NAMES` order.
+        x_g (m), in :data:`gearlib.model.equations.DOF_NAMES` order.
     velocity : (6, n_t) rates, rad/s and m/s.
     acceleration : (6, n_t) accelerations, rad/s^2 and m/s^2.
     mesh_force : (n_t,) N = K_m delta + C_m d(delta)/dt, N.
@@ -64,19 +64,15 @@ class TimeResponse:
     rtol: float
     n_rhs: int
 
-    #: Harmonics come from FFT bins of the steady window (see :class:`gearlib.studies.Response`).
+    #: Harmonics come from FFT bins of the steady window (see :class:`gearlib.solvers.response.Response`).
     exact: ClassVar[bool] = False
-
-    def dof(self, name: str) -> int:
-        """Row index of a degree of freedom (``"y_p"`` etc.)."""
-        return DOF_NAMES.index(name)
 
     def steady_series(self, dof: str, n_periods: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Times (s, from the start of a mesh cycle) and accelerations of the last ``n_periods`` whole
         periods, closed by the first sample after them."""
         sl = self.steady_window(n_periods)
         t = self.t[sl.start:sl.stop + 1]
-        T = gear_system(self.params).geometry.mesh_period
+        T = self.time_base.mesh_period
         return t - T * math.floor(t[0] / T + 1e-9), self.acceleration[self.dof(dof), sl.start:sl.stop + 1]
 
     def peak_of(self, dof: str, n_periods: int = STEADY_PERIODS) -> float:
@@ -87,7 +83,7 @@ class TimeResponse:
         """Amplitudes at 1..orders x GMF from the FFT of the last ``n_periods`` whole mesh periods."""
         from .spectra import harmonic_amplitudes
 
-        gmf = gear_system(self.params).geometry.gmf_hz
+        gmf = self.time_base.gmf_hz
         signal = self.acceleration[self.dof(dof), self.steady_window(n_periods)]
         return harmonic_amplitudes(signal, self.t[1] - self.t[0], gmf, orders)
 
@@ -100,14 +96,14 @@ class TimeResponse:
 
     def steady_window(self, n_periods: int) -> slice:
         """Slice of the last ``n_periods`` whole mesh periods of the samples."""
-        per = round(len(self.t) and (1.0 / (self.t[1] - self.t[0])) / gear_system(self.params).geometry.gmf_hz)
+        per = round(len(self.t) and (1.0 / (self.t[1] - self.t[0])) / self.time_base.gmf_hz)
         n = n_periods * per
         if n > len(self.t) - 1:
             raise ValueError(f"n_periods={n_periods} is out of range: the run holds {(len(self.t) - 1) // per}")
         return slice(len(self.t) - 1 - n, len(self.t) - 1)
 
 
-def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float64]:
+def static_equilibrium(model: Model, full: bool = True) -> NDArray[np.float64]:
     """Equilibrium state of the mean system (K_m = eps k_pair, no friction).
 
     The mesh force there is T_g / r_bg, the motor runs at the constant speed offset that balances the
@@ -115,9 +111,9 @@ def static_equilibrium(p: GearParameters, full: bool = True) -> NDArray[np.float
 
     Returns the full 12-state (or the reduced 11-state with ``full=False``).
     """
-    if p.k_fb <= 0.0:
+    sys_ = as_system(model)
+    if sys_.params.k_fb <= 0.0:
         raise ValueError("k_fb=0: without speed feedback there is no equilibrium; valid range (0, inf)")
-    sys_ = gear_system(p)
     coeffs = sys_.mean_coefficients()
     A, b = sys_.state_matrix(coeffs, reduced=True), sys_.forcing(reduced=True)
     z = np.linalg.solve(A, -b)
@@ -144,7 +140,7 @@ def _interval_model(sys_: GearSystem, t_mid: float):  # type: ignore[no-untyped-
         Ar, mu = seg.A_rate, seg.mu
         return (lambda t, z: (A0 + t * Ar, mu)), seg.mesh_row
 
-    from .friction import friction_factors
+    from ..model.friction import friction_factors
 
     mesh = sys_.coefficients(t_mid).scalars()  # K_m, C_m are constant on the interval
     g = sys_.geometry
@@ -160,7 +156,7 @@ def _interval_model(sys_: GearSystem, t_mid: float):  # type: ignore[no-untyped-
 
 
 def simulate(
-    p: GearParameters,
+    model: Model,
     t_end: float = 0.05,
     *,
     method: str = "Radau",
@@ -173,7 +169,8 @@ def simulate(
 
     Parameters
     ----------
-    p : GearParameters
+    model : GearSystem or GearParameters
+        The built model (:func:`~gearlib.model.system.gear_system`), or its parameters.
     t_end : float
         Simulated time, s; must cover at least one mesh period.
     method : {"Radau", "BDF", "LSODA", "RK45", "DOP853"}
@@ -192,9 +189,10 @@ def simulate(
     ValueError
         Bad settings. :class:`SimulationError`: failed step or unbounded growth.
     """
-    sys_ = gear_system(p)
+    sys_ = as_system(model)
+    p = sys_.params
     _check_settings(sys_, t_end, method, rtol, samples_per_period)
-    z0 = static_equilibrium(p) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
+    z0 = static_equilibrium(sys_) if initial_state is None else np.asarray(initial_state, dtype=float).copy()
     n_states = 2 * sys_.n_positions(reduced=False)
     if z0.shape != (n_states,) or not np.all(np.isfinite(z0)):
         raise ValueError("initial_state must be 12 finite numbers (phi_p, phi_g, y_p, y_g, x_p, x_g, rates)")

@@ -23,11 +23,11 @@ from typing import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .geometry import gear_geometry
-from .modal import modal_analysis
-from .paper import PAPER_FREQUENCIES_HZ
-from .parameters import GearParameters
-from .studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
+from ..model.geometry import gear_geometry
+from ..solvers.modal import modal_analysis
+from ..paper import PAPER_FREQUENCIES_HZ
+from ..model.parameters import GearParameters
+from .modal_studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
 
 __all__ = [
     "BearingFit", "DEFAULT_FIT_MODES", "VALLEY_TOLERANCE", "EXACT_RESIDUAL", "highest_mode_bound_hz", "fit_bearing_stiffness",
@@ -274,7 +274,7 @@ def identification_study(
     """Modes against k_by at ``p``'s k_bx (default 1e6-1e10 N/m, 121 values) and the highest mode
     over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side).
 
-    ``executor``: see :mod:`gearlib.parallel` (serial by default)."""
+    ``executor``: see :mod:`gearlib.studies.parallel` (serial by default)."""
     k_by = np.sort(positive_stiffnesses(np.logspace(6, 10, 121) if k_by_values is None else k_by_values,
                                         "k_by_values", at_least=2))
     grid = np.sort(positive_stiffnesses(np.logspace(6, 10, 17) if k_grid is None else k_grid, "k_grid", at_least=2))

@@ -1,13 +1,13 @@
 """Numeric functions of the equations of motion, generated from the SymPy derivation.
 
-Do not edit: ``python -m gearlib.codegen`` (``make derived``) rewrites this file from
-:func:`gearlib.equations.derive_equations`; :mod:`gearlib.codegen` says when it is used.
+Do not edit: ``python -m gearlib.model.codegen`` (``make derived``) rewrites this file from
+:func:`gearlib.model.equations.derive_equations`; :mod:`gearlib.model.codegen` says when it is used.
 """
 # fmt: off
 # ruff: noqa
 from numpy import array
 
-DERIVATION_KEY = 'e66accca3aac9b40b5129dfb5db283be4e06c5f4ecedf8f7fe88a9048c9f7f26'
+DERIVATION_KEY = '4071420e3e987faaf0ffd0c11fadf22c2cb046467c20435614a6c99859922a25'
 SYMPY_VERSION = '1.14.0'
 PARAMETER_NAMES = ('I_p', 'I_g', 'm_p', 'm_g', 'r_bp', 'r_bg', 'k_xp', 'k_yp', 'k_xg', 'k_yg', 'c_xp', 'c_yp', 'c_xg', 'c_yg', 'T_p0', 'T_g', 'k_fb', 'omega_p', 'sigma')
 COEFFICIENT_NAMES = ('K_m', 'C_m', 'mu', 'a_p', 'a_g')

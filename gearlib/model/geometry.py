@@ -1,6 +1,6 @@
-"""Geometry and kinematics derived from :class:`~gearlib.parameters.GearParameters`.
+"""Geometry and kinematics derived from :class:`~gearlib.model.parameters.GearParameters`.
 
-Conventions (also used by :mod:`gearlib.mesh` and :mod:`gearlib.friction`):
+Conventions (also used by :mod:`gearlib.model.mesh` and :mod:`gearlib.model.friction`):
 
 * The line of action runs from N1 (tangent point on the pinion's base circle) to N2 (on the gear's).
   The pinion's friction arm rho_p is the distance from N1 to a contact point, the gear's arm
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from .involute import contact_path
-from .paper import PRINTED_CONTACT_RATIO
+from ..paper import PRINTED_CONTACT_RATIO
 from .parameters import GearParameters
 
 __all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "valid_addendum_range",
@@ -30,7 +30,7 @@ __all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "
 
 
 def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
-    """Arms at the ends of the path of contact and the contact ratio of ``p`` (:func:`gearlib.involute.contact_path`).
+    """Arms at the ends of the path of contact and the contact ratio of ``p`` (:func:`gearlib.model.involute.contact_path`).
 
     Returns
     -------
@@ -65,6 +65,27 @@ def contact_ratio_of(p: GearParameters) -> float:
 
 
 @dataclass(frozen=True)
+class TimeBase:
+    """The clocks of a parameter set: what a result needs to put its samples and lines on an axis.
+
+    Attributes
+    ----------
+    mesh_period : T = 1 / GMF, s.
+    gmf_hz : gear-mesh frequency z_p n_p / 60, Hz.
+    pinion_shaft_hz, gear_shaft_hz : shaft rotation frequencies, Hz.
+    revolution_period : one pinion revolution, z_p T, s.
+    z_p : mesh periods per pinion revolution (shaft order of the GMF).
+    """
+
+    mesh_period: float
+    gmf_hz: float
+    pinion_shaft_hz: float
+    gear_shaft_hz: float
+    revolution_period: float
+    z_p: int
+
+
+@dataclass(frozen=True)
 class Geometry:
     """Derived geometry and kinematics. Lengths in m, angles in rad, speeds in rad/s, frequencies in Hz.
 
@@ -87,6 +108,7 @@ class Geometry:
     mesh_period : 1 / GMF, s.
     I_p, I_g : polar inertias of solid discs, kg m^2.
     equivalent_mass : m_e = I_p I_g / (I_p r_bg^2 + I_g r_bp^2), kg (mass of the torsional mesh mode).
+    z_p : pinion teeth (mesh periods per pinion revolution).
     """
 
     r_bp: float
@@ -111,6 +133,14 @@ class Geometry:
     I_p: float
     I_g: float
     equivalent_mass: float
+    z_p: int
+
+    @property
+    def time_base(self) -> TimeBase:
+        """The mesh period, GMF and shaft frequencies (:class:`TimeBase`)."""
+        return TimeBase(mesh_period=self.mesh_period, gmf_hz=self.gmf_hz, pinion_shaft_hz=self.pinion_shaft_hz,
+                        gear_shaft_hz=self.gear_shaft_hz, revolution_period=self.z_p * self.mesh_period,
+                        z_p=self.z_p)
 
 
 @lru_cache(maxsize=256)
@@ -149,4 +179,5 @@ def gear_geometry(p: GearParameters) -> Geometry:
         I_p=I_p,
         I_g=I_g,
         equivalent_mass=I_p * I_g / (I_p * r_bg**2 + I_g * r_bp**2),
+        z_p=p.z_p,
     )

@@ -2,20 +2,20 @@
 
 The paper's question -- does friction help or hinder the diagnosis of a gear defect? -- needs a mesh
 stiffness that responds to a defect. Here each tooth pair's stiffness comes from the tooth geometry
-by the potential-energy method (:mod:`gearlib.tooth_stiffness`), and one pinion tooth carries a root
+by the potential-energy method (:mod:`gearlib.model.tooth_stiffness`), and one pinion tooth carries a root
 crack that lowers its bending and shear stiffness. The mesh then repeats once per pinion revolution
-(z_p mesh periods), and :mod:`gearlib.revolution` gives its exact periodic steady state.
+(z_p mesh periods), and :mod:`gearlib.solvers.revolution` gives its exact periodic steady state.
 
 Model choices (each stated in the book's chapter "A cracked tooth")
 ------------------------------------------------------------------
 * **Which periods the crack touches.** The cracked tooth is pinion tooth 0, entering contact at A at
-  t = 0 (as in :func:`gearlib.tooth_stiffness.pe_mesh_stiffness`). In mesh period 0 it is pair 0 (it
+  t = 0 (as in :func:`gearlib.model.tooth_stiffness.pe_mesh_stiffness`). In mesh period 0 it is pair 0 (it
   entered last) for the whole period; in period 1 it is pair 1 until it leaves at B, after
   (eps - 1) T. All other periods are healthy: three period classes, of which only two change with
   the crack.
 * **Load sharing in proportion to stiffness.** Two pairs in contact act as parallel springs of one
   mesh deflection, so K_m = k_0 + k_1 and pair i carries N_i / N = k_i / K_m. The friction force and
-  torques follow those shares (:func:`gearlib.friction.friction_factors` with ``shares``). Equal
+  torques follow those shares (:func:`gearlib.model.friction.friction_factors` with ``shares``). Equal
   pairs give the paper's equal sharing, N_i = N / n.
 * **Stiffness level.** The paper's k_pair = 1e7 N/m is that of a steel pair well under a millimetre
   wide; a 10 mm steel pair is some 15 times stiffer. By default (``scale_to_paper=True``) the
@@ -24,7 +24,7 @@ Model choices (each stated in the book's chapter "A cracked tooth")
   choosing an effective face width (:attr:`CrackedMesh.effective_face_width`): the linear modes of the
   mean system stay those of the paper, and only the *shape* of the stiffness and the crack change.
   With ``scale_to_paper=False`` the steel tooth of :class:`ToothProperties` is used as it is.
-* **Damping** follows the stiffness as in the paper, C_m = :func:`gearlib.mesh.mesh_damping_coefficient`
+* **Damping** follows the stiffness as in the paper, C_m = :func:`gearlib.model.mesh.mesh_damping_coefficient`
   (K_m); friction is the paper's, mu0 sgn(V_s) on the nominal sliding velocity.
 """
 
@@ -38,21 +38,21 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .friction import friction_factors
-from .indicators import ConditionIndicators
-from .mesh import N_PAIRS, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, period_average
+from ..model.friction import friction_factors
+from ..solvers.indicators import ConditionIndicators
+from ..model.mesh import N_PAIRS, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, period_average
 from .parallel import map_points
-from .parameters import GearParameters
-from .revolution import PeriodClass, RevolutionMesh, RevolutionSteadyState, revolution_steady_states
-from .system import MeshCoefficients
-from .tooth_stiffness import Crack, ToothProperties, max_crack_depth, pair_stiffness, pair_stiffnesses, pe_mesh_stiffness
+from ..model.parameters import GearParameters
+from ..solvers.revolution import PeriodClass, RevolutionMesh, RevolutionSteadyState, revolution_steady_states
+from ..model.system import MeshCoefficients
+from ..model.tooth_stiffness import Crack, ToothProperties, max_crack_depth, pair_stiffness, pair_stiffnesses, pe_mesh_stiffness
 
 __all__ = [
     "CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",
     "INDICATOR_NAMES",
 ]
 
-#: The scalar condition indicators a sweep tabulates (fields of :class:`~gearlib.indicators.ConditionIndicators`).
+#: The scalar condition indicators a sweep tabulates (fields of :class:`~gearlib.solvers.indicators.ConditionIndicators`).
 INDICATOR_NAMES = ("rms", "peak", "crest_factor", "kurtosis", "fm4", "sideband_index")
 
 
@@ -100,7 +100,7 @@ class CrackedMesh:
 
     Attributes
     ----------
-    mesh : the :class:`~gearlib.revolution.RevolutionMesh` the solver takes.
+    mesh : the :class:`~gearlib.solvers.revolution.RevolutionMesh` the solver takes.
     crack : the crack (depth 0: healthy), on pinion tooth 0.
     tooth : tooth material and geometry of the potential-energy model.
     stiffness_scale : factor applied to the potential-energy stiffness (1 for the steel tooth as given).
@@ -137,8 +137,8 @@ def cracked_mesh(
 ) -> CrackedMesh:
     """The revolution mesh of ``p`` with a root crack of ``depth`` (m) at ``angle_deg`` on one pinion tooth.
 
-    Raises ValueError for a depth outside [0, :func:`~gearlib.tooth_stiffness.max_crack_depth`] (the
-    crack model's limit) or a bad angle (from :class:`~gearlib.tooth_stiffness.Crack`).
+    Raises ValueError for a depth outside [0, :func:`~gearlib.model.tooth_stiffness.max_crack_depth`] (the
+    crack model's limit) or a bad angle (from :class:`~gearlib.model.tooth_stiffness.Crack`).
     """
     tooth = ToothProperties() if tooth is None else tooth
     crack = _checked_crack(p, depth, angle_deg, tooth)
@@ -202,8 +202,8 @@ def crack_depth_sweep(
     each friction coefficient (default: without friction and with ``p.mu0``).
 
     Serially, the healthy periods' propagators are computed once per friction coefficient and shared
-    by all depths (:func:`gearlib.revolution.revolution_steady_states`). With an ``executor``
-    (:mod:`gearlib.parallel`) every (mu0, depth) point is one task that computes its own; the
+    by all depths (:func:`gearlib.solvers.revolution.revolution_steady_states`). With an ``executor``
+    (:mod:`gearlib.studies.parallel`) every (mu0, depth) point is one task that computes its own; the
     result is the same.
     """
     d = np.asarray(depths, dtype=float).ravel()

@@ -16,8 +16,8 @@ Not given by the paper (assumptions, each shown in the book with its effect):
 * ``k_bx = 3.6e7 N/m, k_by = 7.1e7 N/m`` -- bearing stiffness off and along the line of action,
   identified from the paper's two reported frequencies (1st mode 921.5 Hz; "fifth mode" 1255 Hz read
   as the 5th entry of a state-space eigenvalue list, i.e. the 3rd mode) by
-  :func:`gearlib.identification.fit_bearing_stiffness`, rounded to two digits. Read as the 5th mode
-  proper, no bearing stiffness fits (see :mod:`gearlib.identification`). Typical literature values
+  :func:`gearlib.studies.identification.fit_bearing_stiffness`, rounded to two digits. Read as the 5th mode
+  proper, no bearing stiffness fits (see :mod:`gearlib.studies.identification`). Typical literature values
   are of order 1e8 N/m (e.g. Mohammed & Rantatalo 2016, the paper's ref. [14]).
 * ``zeta_mesh`` -- mesh damping ratio 0.1: the paper says only that "high damping ratios" were used;
   0.1 is the top of the usual 0.05-0.1 range.
@@ -25,7 +25,7 @@ Not given by the paper (assumptions, each shown in the book with its effect):
 * ``damping_form`` -- ``"equivalent-mass"``: C_m = 2 zeta sqrt(K_m m_e), dimensionally a
   translational damping. ``"as-printed"`` is Eq. (12), C_m = 2 zeta sqrt(K_m (I_p + I_g)).
 * ``friction_torque_sign`` -- ``"dissipative"``: the gear's friction torque sign that makes friction
-  power on the nominal motion non-positive (derived in :mod:`gearlib.friction`).  ``"as-printed"`` is
+  power on the nominal motion non-positive (derived in :mod:`gearlib.model.friction`).  ``"as-printed"`` is
   the sign of Eq. (14), which lets friction feed power in during part of each mesh cycle.
 
 Friction-model variants, for testing how the paper's computation may have differed (defaults are the
@@ -38,7 +38,7 @@ paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sl
   mu = mu0 tanh(V_s / w).
 * ``sliding_velocity_source`` -- ``"nominal"`` (V_s from the nominal speeds: the model stays linear
   time-periodic) or ``"actual"`` (V_s from the vibrating angular velocities: truly nonlinear; only
-  :func:`gearlib.simulation.simulate` handles it).
+  :func:`gearlib.solvers.simulation.simulate` handles it).
 """
 
 from __future__ import annotations
@@ -169,7 +169,7 @@ class GearParameters:
         """True when the friction factors are affine in time between switching instants.
 
         That holds for the exact sign on the nominal sliding velocity; the linear time-periodic
-        solvers (:mod:`gearlib.periodic`) and the fast paths of :mod:`gearlib.simulation` need it.
+        solvers (:mod:`gearlib.solvers.periodic`) and the fast paths of :mod:`gearlib.solvers.simulation` need it.
         """
         return self.friction_sign_width == 0.0 and self.sliding_velocity_source == "nominal"
 

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .friction import friction_factors, gear_torque_sign
-from .geometry import Geometry, gear_geometry
+from .geometry import Geometry, TimeBase, gear_geometry
 from .mesh import (
     MeshSegment,
     mean_mesh_stiffness,
@@ -34,7 +34,7 @@ from .parameters import GearParameters
 
 __all__ = [
     "GearSystem", "SegmentMatrices", "MeshCoefficients", "gear_system", "bearing_damping", "model_constants",
-    "parameter_values", "friction_power", "mean_friction_power",
+    "parameter_values", "friction_power", "mean_friction_power", "as_system", "as_parameters", "Model",
 ]
 
 
@@ -123,7 +123,7 @@ class _NumericFunctions:
 
 @lru_cache(maxsize=1)
 def _numeric_functions() -> _NumericFunctions:
-    # The derivation's numeric form, generated once and loaded from source (gearlib.codegen): no
+    # The derivation's numeric form, generated once and loaded from source (gearlib.model.codegen): no
     # SymPy at run time unless the derivation changed since the shipped module was generated.
     from .codegen import TARGETS, numeric_model
 
@@ -185,6 +185,11 @@ class GearSystem:
     @property
     def mesh_period(self) -> float:
         return self.geometry.mesh_period
+
+    @property
+    def time_base(self) -> TimeBase:
+        """Mesh period, GMF and shaft frequencies of this model."""
+        return self.geometry.time_base
 
     def state_scale(self, reduced: bool = True) -> NDArray[np.float64]:
         """Typical size of each state component (for tolerances and for balancing matrices).
@@ -276,7 +281,7 @@ class GearSystem:
         return self._evaluate(_numeric_functions().excitation_reduced, _NO_COEFFICIENTS).ravel()
 
     def mass_matrix(self) -> NDArray[np.float64]:
-        """Mass matrix M of M q'' + C q' + K q = f (kg, kg m^2), in :data:`~gearlib.equations.DOF_NAMES` order."""
+        """Mass matrix M of M q'' + C q' + K q = f (kg, kg m^2), in :data:`~gearlib.model.equations.DOF_NAMES` order."""
         return self._evaluate(_numeric_functions().mass_matrix, _NO_COEFFICIENTS)
 
     def segment_at(self, t: float, reduced: bool = True) -> tuple[SegmentMatrices, float]:
@@ -351,6 +356,30 @@ def _segment_matrices(sys_: GearSystem, reduced: bool) -> tuple[SegmentMatrices,
 def gear_system(p: GearParameters) -> GearSystem:
     """Build (once per parameter set) the numeric model used by every solver."""
     return GearSystem(p, gear_geometry(p))
+
+
+#: What every solver and study takes as its model: the built system, or its parameters (built on the way).
+Model = GearSystem | GearParameters
+
+
+def as_system(model: Model) -> GearSystem:
+    """The built :class:`GearSystem` of a model given as a system or as parameters.
+
+    The one place where a solver's first argument is read: a :class:`GearSystem` is used as it is,
+    :class:`GearParameters` are built once (cached) by :func:`gear_system`. Anything else is a
+    ``TypeError`` that names what is accepted.
+    """
+    if isinstance(model, GearSystem):
+        return model
+    if isinstance(model, GearParameters):
+        return gear_system(model)
+    raise TypeError(f"model must be a GearSystem (gearlib.gear_system(p)) or GearParameters, not "
+                    f"{type(model).__name__}")
+
+
+def as_parameters(model: Model) -> GearParameters:
+    """The parameters of a model given as a system or as parameters (see :func:`as_system`)."""
+    return as_system(model).params
 
 
 def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:

@@ -3,41 +3,9 @@
 A damaged pinion tooth (a crack, a spall) changes the mesh coefficients only while that tooth is in
 contact, so the model z' = A(t) z + b is periodic with the pinion revolution T_rev = z_p T, not with
 the mesh period T. This module computes the exact periodic steady state of that system by the
-Floquet method of :mod:`gearlib.periodic`, over the revolution.
+Floquet method of :mod:`gearlib.solvers.periodic`, over the revolution.
 
-The mesh over one revolution (:class:`RevolutionMesh`)
-------------------------------------------------------
-The revolution is cut into its z_p mesh periods; period j covers [j T, (j + 1) T). Each period
-belongs to a *class* (:class:`PeriodClass`); periods of one class have identical coefficients as
-functions of the local time tau = t - j T in [0, T). A class is
-
-* a vectorised function ``coefficients(tau) -> MeshCoefficients`` (K_m, C_m, mu, a_p, a_g as arrays
-  of tau's shape, or scalars, which are broadcast), and
-* its ``breakpoints``: the local times in (0, T) where a coefficient may jump (a pair enters or
-  leaves, the friction sign flips at the pitch point, a crack's stiffness loss starts or ends). The
-  period's start tau = 0 is always a breakpoint and is not listed.
-
-Between breakpoints the coefficients must be smooth (not necessarily affine): the propagators are of
-fourth order in the hop length for smooth coefficients, exact for constant ones. The function is only
-ever called at local times strictly inside a smooth piece (at least 1e-10 T from its ends; the
-one-sided limits at a jump are taken there), in no particular order, and must be deterministic: its
-results are cached per class (see *Sweeps* below). :func:`paper_revolution_mesh` builds the paper's
-healthy mesh (one class, from :meth:`GearSystem.coefficients` and :func:`gearlib.mesh.mesh_segments`);
-:func:`paper_period_class` is its one class and :func:`coefficients_with_stiffness` gives the
-paper's damping and friction for any stiffness, which is what a damaged class usually needs::
-
-    from gearlib.revolution import (PeriodClass, RevolutionMesh, coefficients_with_stiffness,
-                                    paper_period_class, revolution_steady_state)
-    healthy = paper_period_class(p)
-    T = gear_geometry(p).mesh_period
-
-    def weak(tau):  # 20 % less stiffness in the first 40 % of the period
-        k = healthy.coefficients(tau).K_m * np.where(tau < 0.4 * T, 0.8, 1.0)
-        return coefficients_with_stiffness(p, tau, k)
-
-    weak_class = PeriodClass(weak, healthy.breakpoints + (0.4 * T,), name="weak")
-    mesh = RevolutionMesh(p, period_class=(1, 1) + (0,) * (p.z_p - 2), classes=(healthy, weak_class))
-    ss = revolution_steady_state(mesh)
+The mesh it solves is a :class:`~gearlib.model.revolution_mesh.RevolutionMesh` (see that module).
 
 The solver
 ----------
@@ -48,7 +16,7 @@ fourth-order Magnus propagator of the augmented system [[A, b], [0, 0]],
 
     Omega = h/2 (A1 + A2) + sqrt(3) h^2 / 12 [A2, A1],   A1,2 = A(t_mid -/+ h / (2 sqrt 3)),
 
-in the similarity-scaled state of :meth:`GearSystem.state_scale` (as :mod:`gearlib.periodic` does).
+in the similarity-scaled state of :meth:`GearSystem.state_scale` (as :mod:`gearlib.solvers.periodic` does).
 These propagators, their running products and the maps from a period's initial state to the
 accelerations, the mesh force and the Fourier integrals are computed once per class; healthy periods
 share them. The monodromy matrix of the revolution is the product of the class monodromies over the
@@ -78,229 +46,35 @@ import math
 from collections import OrderedDict
 from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass, fields
-from functools import lru_cache
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
-from .equations import DOF_NAMES
-from .friction import friction_factors
-from .mesh import mesh_damping_coefficient, mesh_segments
-from .parameters import GearParameters
+from ..model.parameters import GearParameters
+from ..model.revolution_mesh import (  # noqa: F401 - the mesh's names, re-exported beside its solver
+    ONE_SIDED_OFFSET,
+    CoefficientFunction,
+    PeriodClass,
+    RevolutionMesh,
+    _evaluated,
+    _require_nominal_sliding,
+    coefficients_with_stiffness,
+    paper_period_class,
+    paper_revolution_mesh,
+)
+from ..model.system import GearSystem, MeshCoefficients, Model, as_system, gear_system
 from .periodic import _GAUSS, _PANEL_EDGE, _START, _UNIFORM, ParametricInstabilityError, _march_points, is_stable
-from .system import GearSystem, MeshCoefficients, gear_system
+from .response import DofAccess
 
 if TYPE_CHECKING:
     from .indicators import ConditionIndicators
 
-__all__ = [
-    "CoefficientFunction", "PeriodClass", "RevolutionMesh", "RevolutionSteadyState", "PropagatorCache",
-    "paper_period_class", "paper_revolution_mesh", "coefficients_with_stiffness", "revolution_steady_state",
-    "revolution_steady_states",
-]
-
-#: A class's coefficients as functions of the local time tau (s, array) within the mesh period.
-CoefficientFunction = Callable[[NDArray[np.float64]], MeshCoefficients]
-
-#: One-sided limits at a piece's ends are evaluated this far (in mesh periods) inside the piece.
-ONE_SIDED_OFFSET = 1e-10
-#: Shortest smooth piece allowed, in mesh periods (breakpoints closer than this are rounding).
-MIN_PIECE = 1e-9
+__all__ = ["RevolutionSteadyState", "PropagatorCache", "revolution_steady_state", "revolution_steady_states",
+           "as_revolution_mesh"]
 
 #: Default number of shaft orders integrated, per tooth of the pinion (10 mesh harmonics).
 DEFAULT_MESH_HARMONICS = 10
-
-
-# --- the interface: the mesh over one revolution ---------------------------------------------------
-@dataclass(frozen=True)
-class PeriodClass:
-    """The coefficients of one kind of mesh period, as functions of the local time in [0, T).
-
-    Attributes
-    ----------
-    coefficients : ``f(tau) -> MeshCoefficients`` for a 1-D array of local times tau (s); each field
-        an array of tau's shape or a scalar. Called only strictly inside the smooth pieces; must be
-        deterministic (results are cached with the class).
-    breakpoints : local times in (0, T), s, where a coefficient may jump (stored sorted, without
-        duplicates); tau = 0 is always one and is not listed.
-    name : a label (for reports; part of the class's identity).
-
-    Two classes are equal (and share cached propagators) when they hold the same function object,
-    the same breakpoints and the same name; build a class once and reuse the object.
-    """
-
-    coefficients: CoefficientFunction
-    breakpoints: tuple[float, ...] = ()
-    name: str = ""
-
-    def __post_init__(self) -> None:
-        if not callable(self.coefficients):
-            raise ValueError(f"coefficients={self.coefficients!r} is invalid: must be a function of the local time")
-        try:
-            bp = np.asarray(self.breakpoints, dtype=float).ravel()
-        except (TypeError, ValueError):
-            raise ValueError(f"breakpoints={self.breakpoints!r} is invalid: must be a sequence of times in s") from None
-        if not np.all(np.isfinite(bp)):
-            raise ValueError(f"breakpoints={self.breakpoints!r} is invalid: must be finite times in s")
-        object.__setattr__(self, "breakpoints", tuple(float(b) for b in np.unique(bp)))
-
-    def edges(self, mesh_period: float) -> NDArray[np.float64]:
-        """The piece boundaries 0, breakpoints..., T (s)."""
-        return np.concatenate(([0.0], self.breakpoints, [mesh_period]))
-
-
-@dataclass(frozen=True)
-class RevolutionMesh:
-    """The mesh coefficients over one pinion revolution, period by period.
-
-    Attributes
-    ----------
-    params : the parameters (masses, bearings, speed, loads; z_p periods per revolution). The mesh
-        coefficients come from the classes, not from the parameters' mesh model.
-    period_class : class index of each of the z_p mesh periods of the revolution (period j covers
-        [j T, (j + 1) T) from the revolution's start).
-    classes : the period classes; ``classes[period_class[j]]`` gives period j's coefficients.
-
-    Raises ValueError if ``period_class`` does not have z_p entries, refers to a missing class, or a
-    breakpoint lies outside (0, T).
-    """
-
-    params: GearParameters
-    period_class: tuple[int, ...]
-    classes: tuple[PeriodClass, ...]
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "classes", tuple(self.classes))
-        ids = tuple(int(i) for i in self.period_class)
-        if any(int(i) != i for i in self.period_class):
-            raise ValueError("period_class must hold integer class indices")
-        object.__setattr__(self, "period_class", ids)
-        z = self.params.z_p
-        if len(ids) != z:
-            raise ValueError(f"period_class has {len(ids)} entries: it must have one per mesh period, z_p = {z}")
-        if not self.classes or not all(isinstance(c, PeriodClass) for c in self.classes):
-            raise ValueError("classes must be a non-empty sequence of PeriodClass")
-        if any(not 0 <= i < len(self.classes) for i in ids):
-            raise ValueError(f"period_class refers to a missing class: valid indices are 0..{len(self.classes) - 1}")
-        T = self.mesh_period
-        for k, c in enumerate(self.classes):
-            if c.breakpoints and not (c.breakpoints[0] > 0.0 and c.breakpoints[-1] < T):
-                raise ValueError(f"classes[{k}].breakpoints={c.breakpoints!r} are out of range: valid range is "
-                                 f"(0, T) with T = {T:.6g} s, the mesh period")
-            if np.min(np.diff(c.edges(T))) < MIN_PIECE * T:
-                raise ValueError(f"classes[{k}].breakpoints={c.breakpoints!r} are too close: pieces must be at least "
-                                 f"{MIN_PIECE:g} T long (merge breakpoints that differ by rounding)")
-
-    @property
-    def mesh_period(self) -> float:
-        """T, s."""
-        return gear_system(self.params).mesh_period
-
-    @property
-    def revolution_period(self) -> float:
-        """T_rev = z_p T, s (one pinion revolution)."""
-        return self.params.z_p * self.mesh_period
-
-    def runs(self) -> tuple[tuple[int, int], ...]:
-        """(class index, number of consecutive periods) of the revolution, in order."""
-        out: list[tuple[int, int]] = []
-        for c in self.period_class:
-            if out and out[-1][0] == c:
-                out[-1] = (c, out[-1][1] + 1)
-            else:
-                out.append((c, 1))
-        return tuple(out)
-
-    def coefficients(self, t: ArrayLike) -> MeshCoefficients:
-        """Coefficients at absolute times ``t`` (s; the revolution repeats), arrays of t's shape.
-
-        Right-continuous at the breakpoints only up to rounding of t; use interior times there.
-        """
-        t = np.asarray(t, dtype=float)
-        flat = t.ravel()
-        T = self.mesh_period
-        n = np.floor(flat / T)
-        local = flat - n * T
-        period = np.mod(n.astype(np.int64), self.params.z_p)
-        ids = np.asarray(self.period_class)[period]
-        out = {f.name: np.empty(flat.shape) for f in fields(MeshCoefficients)}
-        for k in np.unique(ids):
-            sel = ids == k
-            values = _evaluated(self.classes[k], local[sel], k)
-            for name in out:
-                out[name][sel] = getattr(values, name)
-        return MeshCoefficients(**{name: v.reshape(t.shape) for name, v in out.items()})
-
-    def switching_times(self, t_end: float, t_start: float = 0.0) -> NDArray[np.float64]:
-        """All period starts and breakpoints in (t_start, t_end), s, with both ends (for time integration)."""
-        T = self.mesh_period
-        k0, k1 = math.floor(t_start / T), math.ceil(t_end / T)
-        grid = []
-        for k in range(k0, k1 + 1):
-            c = self.classes[self.period_class[k % self.params.z_p]]
-            grid.extend(k * T + np.concatenate(([0.0], c.breakpoints)))
-        g = np.asarray(grid)
-        return np.concatenate(([t_start], np.sort(g[(g > t_start) & (g < t_end)]), [t_end]))
-
-    def with_class(self, index: int, period_class: PeriodClass) -> RevolutionMesh:
-        """The same mesh with ``classes[index]`` replaced (e.g. a deeper crack in a sweep)."""
-        classes = list(self.classes)
-        classes[index] = period_class
-        return RevolutionMesh(self.params, self.period_class, tuple(classes))
-
-
-def coefficients_with_stiffness(p: GearParameters, tau: ArrayLike, k_mesh: ArrayLike) -> MeshCoefficients:
-    """The paper's coefficients with a given mesh stiffness: C_m from K_m, friction of the paper's model.
-
-    ``tau`` are local times in the mesh period (s) and ``k_mesh`` the mesh stiffness there (N/m);
-    C_m = :func:`gearlib.mesh.mesh_damping_coefficient` (K_m) and the friction factors are those of
-    :func:`gearlib.friction.friction_factors` at tau (equal load sharing, nominal sliding velocity).
-    """
-    tau = np.asarray(tau, dtype=float)
-    k = np.broadcast_to(np.asarray(k_mesh, dtype=float), tau.shape)
-    ff = friction_factors(tau, p)
-    return MeshCoefficients(K_m=k, C_m=mesh_damping_coefficient(k, p), mu=ff.mu, a_p=ff.arm_p, a_g=ff.arm_g)
-
-
-@lru_cache(maxsize=64)
-def paper_period_class(p: GearParameters) -> PeriodClass:
-    """The paper's (healthy) mesh period as a class: :meth:`GearSystem.coefficients`, broken at
-    :func:`gearlib.mesh.mesh_segments` (cached: one object per parameter set, so sweeps share it)."""
-    _require_nominal_sliding(p)
-    segments = mesh_segments(p)
-    return PeriodClass(gear_system(p).coefficients, tuple(s.t_start for s in segments[1:]), name="healthy")
-
-
-def paper_revolution_mesh(p: GearParameters) -> RevolutionMesh:
-    """The paper's mesh as a revolution: every period of the one class :func:`paper_period_class`."""
-    return RevolutionMesh(p, (0,) * p.z_p, (paper_period_class(p),))
-
-
-def _require_nominal_sliding(p: GearParameters) -> None:
-    if p.sliding_velocity_source != "nominal":
-        raise ValueError(f"sliding_velocity_source={p.sliding_velocity_source!r}: the friction then depends on the "
-                         "state and the model is nonlinear; the revolution solver needs 'nominal' (use "
-                         "gearlib.simulation.simulate)")
-
-
-def _evaluated(cls: PeriodClass, tau: NDArray[np.float64], index: int | None = None) -> MeshCoefficients:
-    """The class's coefficients at ``tau``, each field a finite float array of tau's shape."""
-    label = f"classes[{index}]" if index is not None else f"class {cls.name or cls.coefficients!r}"
-    c = cls.coefficients(tau)
-    if not isinstance(c, MeshCoefficients):
-        raise ValueError(f"{label}.coefficients returned {type(c).__name__}: it must return MeshCoefficients")
-    out = {}
-    for f in fields(MeshCoefficients):
-        try:
-            v = np.broadcast_to(np.asarray(getattr(c, f.name), dtype=float), tau.shape)
-        except ValueError:
-            raise ValueError(f"{label}.coefficients returned {f.name} of shape {np.shape(getattr(c, f.name))}: "
-                             f"it must broadcast to the times' shape {tau.shape}") from None
-        if not np.all(np.isfinite(v)):
-            raise ValueError(f"{label}.coefficients returned non-finite {f.name}")
-        out[f.name] = v
-    return MeshCoefficients(**out)
 
 
 # --- per-class propagators -------------------------------------------------------------------------
@@ -475,15 +249,15 @@ def _class_maps(sys_: GearSystem, cls: PeriodClass, s: _Settings) -> _ClassMaps:
 
 # --- the result ------------------------------------------------------------------------------------
 @dataclass(frozen=True)
-class RevolutionSteadyState:
-    """Periodic steady state over one pinion revolution (the :class:`~gearlib.studies.Response` protocol).
+class RevolutionSteadyState(DofAccess):
+    """Periodic steady state over one pinion revolution (the :class:`~gearlib.solvers.response.Response` protocol).
 
     Attributes
     ----------
     params : parameters it was computed from.
     mesh : the mesh it was computed for.
     t : uniform sample times over one revolution [0, T_rev), s (``samples_per_period`` per mesh period).
-    state : reduced state at ``t``, shape (n_t, 11) (see :class:`gearlib.system.GearSystem`).
+    state : reduced state at ``t``, shape (n_t, 11) (see :class:`gearlib.model.system.GearSystem`).
     acceleration : accelerations of the six DOFs at ``t``, shape (6, n_t); rad/s^2 for theta_p,
         theta_g, m/s^2 for y_p, y_g, x_p, x_g. At a sample on a jump, the value just after it.
     mesh_force : N at ``t``, N.
@@ -513,7 +287,7 @@ class RevolutionSteadyState:
     floquet_multipliers: NDArray[np.complex128]
     samples_per_period: int
 
-    #: The harmonics are exact Fourier coefficients, not FFT bins (see :class:`gearlib.studies.Response`).
+    #: The harmonics are exact Fourier coefficients, not FFT bins (see :class:`gearlib.solvers.response.Response`).
     exact: ClassVar[bool] = True
 
     @property
@@ -523,7 +297,7 @@ class RevolutionSteadyState:
 
     @property
     def stable(self) -> bool:
-        """Whether the steady state attracts every transient (:func:`gearlib.periodic.is_stable`)."""
+        """Whether the steady state attracts every transient (:func:`gearlib.solvers.periodic.is_stable`)."""
         return bool(is_stable(self.spectral_radius))
 
     @property
@@ -543,12 +317,12 @@ class RevolutionSteadyState:
 
     def shaft_order_amplitudes(self, dof: str) -> NDArray[np.float64]:
         """Single-sided amplitudes 2 |c_m| at shaft orders m = 1..n_orders of a DOF's acceleration."""
-        return 2.0 * np.abs(self.shaft_harmonics[DOF_NAMES.index(dof)])
+        return 2.0 * np.abs(self.shaft_harmonics[self.dof(dof)])
 
     def harmonic_amplitudes(self, dof: str, orders: int = 3, n_periods: int | None = None) -> NDArray[np.float64]:
         """Single-sided amplitudes at k GMF (shaft order k z_p), k = 1..orders, of a DOF's acceleration.
 
-        ``n_periods`` is accepted for the :class:`~gearlib.studies.Response` protocol and ignored.
+        ``n_periods`` is accepted for the :class:`~gearlib.solvers.response.Response` protocol and ignored.
         Raises ValueError if orders z_p exceeds :attr:`n_orders`.
         """
         z = self.params.z_p
@@ -559,13 +333,13 @@ class RevolutionSteadyState:
 
     def spectrum_lines(self, dof: str, orders: int, n_periods: int | None = None) -> tuple[NDArray, NDArray]:
         """(frequency Hz, amplitude) of every shaft-order line up to ``orders`` x GMF (at most n_orders)."""
-        f_shaft = gear_system(self.params).geometry.pinion_shaft_hz
+        f_shaft = self.time_base.pinion_shaft_hz
         m = self.shaft_orders[: min(orders * self.params.z_p, self.n_orders)]
         return m * f_shaft, self.shaft_order_amplitudes(dof)[m - 1]
 
     def peak_of(self, dof: str, n_periods: int | None = None) -> float:
         """max |a| of a DOF's acceleration over the revolution (with the one-sided limits at the jumps)."""
-        return float(self.peak[DOF_NAMES.index(dof)])
+        return float(self.peak[self.dof(dof)])
 
     def steady_series(self, dof: str, n_periods: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Times (s, from the revolution's start) and accelerations over the first ``n_periods`` mesh
@@ -582,18 +356,18 @@ class RevolutionSteadyState:
 
     def revolution_signal(self, dof: str) -> NDArray[np.float64]:
         """The acceleration sampled uniformly over exactly one revolution (no closing sample): the input
-        of :func:`gearlib.indicators.condition_indicators`."""
-        return self.acceleration[DOF_NAMES.index(dof)].copy()
+        of :func:`gearlib.solvers.indicators.condition_indicators`."""
+        return self.acceleration[self.dof(dof)].copy()
 
     def indicators(self, dof: str, **kwargs: object) -> ConditionIndicators:
         """Condition indicators of a DOF's acceleration over the revolution
-        (:func:`gearlib.indicators.condition_indicators`, keyword arguments passed on)."""
+        (:func:`gearlib.solvers.indicators.condition_indicators`, keyword arguments passed on)."""
         from .indicators import condition_indicators
 
         return condition_indicators(self.revolution_signal(dof), self.params.z_p, **kwargs)  # type: ignore[arg-type]
 
     def _series(self, dof: str, n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        a = self.acceleration[DOF_NAMES.index(dof)]
+        a = self.acceleration[self.dof(dof)]
         idx = np.arange(n + 1)
         return idx * self.sample_interval, a[idx % a.size]
 
@@ -609,8 +383,16 @@ def _check_settings(p: GearParameters, s: _Settings) -> None:
             raise ValueError(f"{name}={val!r} is invalid: must be an integer >= {lo}")
 
 
+def as_revolution_mesh(model: RevolutionMesh | Model) -> RevolutionMesh:
+    """The mesh over a revolution of a model: a :class:`RevolutionMesh` as it is, a system or parameters
+    as the paper's healthy mesh (:func:`paper_revolution_mesh`)."""
+    if isinstance(model, RevolutionMesh):
+        return model
+    return paper_revolution_mesh(as_system(model).params)
+
+
 def revolution_steady_state(
-    mesh: RevolutionMesh,
+    model: RevolutionMesh | Model,
     *,
     panels_per_period: int = 16,
     gauss_points: int = 6,
@@ -623,8 +405,9 @@ def revolution_steady_state(
 
     Parameters
     ----------
-    mesh : RevolutionMesh
-        The coefficients period by period (see the module docstring).
+    model : RevolutionMesh, GearSystem or GearParameters
+        The coefficients period by period (:mod:`gearlib.model.revolution_mesh`); a system or
+        parameters stand for the paper's healthy mesh (:func:`as_revolution_mesh`).
     panels_per_period : int
         Quadrature panels per mesh period: each smooth piece is cut into equal panels at most
         T / panels_per_period long. The state is carried across a panel in about gauss_points + 1
@@ -637,7 +420,7 @@ def revolution_steady_state(
         Shaft orders 1..n_orders whose Fourier coefficients are integrated; default 10 z_p (ten mesh
         harmonics and everything between).
     check_stability : bool
-        Raise :class:`~gearlib.periodic.ParametricInstabilityError` if a Floquet multiplier of the
+        Raise :class:`~gearlib.solvers.periodic.ParametricInstabilityError` if a Floquet multiplier of the
         revolution has modulus >= 1.
     cache : PropagatorCache, optional
         Share the per-class propagators with other calls (sweeps).
@@ -649,6 +432,7 @@ def revolution_steady_state(
     ParametricInstabilityError
         The periodic solution is unstable.
     """
+    mesh = as_revolution_mesh(model)
     p = mesh.params
     s = _Settings(panels_per_period, gauss_points, samples_per_period,
                   DEFAULT_MESH_HARMONICS * p.z_p if n_orders is None else n_orders)

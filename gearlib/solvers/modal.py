@@ -2,7 +2,7 @@
 
 The mean system replaces the mesh stiffness wave by its average eps k_pair (and the mesh damping by
 the matching value) and leaves friction out, as the paper does. Its state-space eigenvalues give the
-natural frequencies and damping ratios. The reduced state (see :mod:`gearlib.equations`) has no
+natural frequencies and damping ratios. The reduced state (see :mod:`gearlib.model.equations`) has no
 rigid-body zero root; with the motor law of Eq. (19) the rigid-body rotation is a real, strongly
 damped root (a speed mode), not a vibration mode, and is reported separately.
 """
@@ -15,9 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .equations import DOF_NAMES
-from .parameters import GearParameters
-from .system import gear_system
+from ..model.equations import DOF_NAMES
+from ..model.parameters import GearParameters
+from ..model.system import Model, as_system
 
 __all__ = [
     "Mode", "ModalAnalysis", "FrequencyResponse", "RESONANCE_TOLERANCE", "modal_analysis", "frequency_response",
@@ -73,9 +73,10 @@ class ModalAnalysis:
         return np.array([m.frequency_hz for m in self.modes])
 
 
-def modal_analysis(p: GearParameters) -> ModalAnalysis:
-    """Eigen-analysis of the mean (average-stiffness, friction-free) system."""
-    sys_ = gear_system(p)
+def modal_analysis(model: Model) -> ModalAnalysis:
+    """Eigen-analysis of the mean (average-stiffness, friction-free) system of a model (or parameters)."""
+    sys_ = as_system(model)
+    p = sys_.params
     coeffs = sys_.mean_coefficients()
     A = sys_.state_matrix(coeffs, reduced=True)
     lam, vec = np.linalg.eig(A)
@@ -152,7 +153,7 @@ def excited_states(A: NDArray[np.float64], B: NDArray[np.float64]) -> NDArray[np
         reached = grown
 
 
-def frequency_response(p: GearParameters, frequency_hz: ArrayLike) -> FrequencyResponse:
+def frequency_response(model: Model, frequency_hz: ArrayLike) -> FrequencyResponse:
     """Frequency response functions for the paper's Figs. 5 (velocity) and 6 (acceleration).
 
     The excitation is a harmonic force acting along the line of action between the teeth (the
@@ -168,7 +169,8 @@ def frequency_response(p: GearParameters, frequency_hz: ArrayLike) -> FrequencyR
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise ValueError("frequency_hz must be positive finite frequencies (Hz)")
-    sys_ = gear_system(p)
+    sys_ = as_system(model)
+    p = sys_.params
     A_all = sys_.state_matrix(sys_.mean_coefficients(), reduced=True)
     B_all = sys_.mesh_excitation()
     idx = excited_states(A_all, B_all)

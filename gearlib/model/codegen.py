@@ -1,9 +1,9 @@
 """The SymPy derivation turned into Python source once, and loaded from that source afterwards.
 
-:func:`gearlib.equations.derive_equations` is the one source of the equations of motion, but it
+:func:`gearlib.model.equations.derive_equations` is the one source of the equations of motion, but it
 takes about two seconds (five times that in a browser) and needs SymPy. So its numeric form is
 *generated*: every matrix the solvers need is printed by SymPy's ``lambdify`` (NumPy printer, common
-subexpressions eliminated) into a plain Python module, :mod:`gearlib._derived`, that imports NumPy
+subexpressions eliminated) into a plain Python module, :mod:`gearlib.model._derived`, that imports NumPy
 only. Later starts load that module in milliseconds.
 
 The cache can never drift from the derivation:
@@ -16,7 +16,7 @@ The cache can never drift from the derivation:
   there is none it derives, generates, writes that file (when the folder is writable) and loads it;
 * ``tests/test_derived_cache.py`` re-derives and checks every generated function against a fresh
   ``lambdify`` of the fresh derivation at random points (to round-off), and that the shipped module
-  is current, so CI fails until ``python -m gearlib.codegen`` (``make derived``) has rewritten it.
+  is current, so CI fails until ``python -m gearlib.model.codegen`` (``make derived``) has rewritten it.
 
 The SymPy version that printed the module is recorded (``SYMPY_VERSION``) but is not part of the key:
 the printed code is NumPy arithmetic whose values do not depend on which SymPy printed it, and the
@@ -36,7 +36,7 @@ from pathlib import Path
 
 __all__ = ["TARGETS", "derivation_key", "generate_source", "numeric_model", "cache_dir", "write_shipped_module"]
 
-#: Generated function name -> attribute of :class:`gearlib.equations.SymbolicModel` it evaluates.
+#: Generated function name -> attribute of :class:`gearlib.model.equations.SymbolicModel` it evaluates.
 TARGETS: dict[str, str] = {
     "A_reduced": "A_reduced",
     "b_reduced": "b_reduced",
@@ -52,7 +52,7 @@ TARGETS: dict[str, str] = {
 _HERE = Path(__file__).resolve().parent
 #: The files whose text decides what the generated module holds.
 _KEY_SOURCES = ("equations.py", "codegen.py")
-SHIPPED_MODULE = "gearlib._derived"
+SHIPPED_MODULE = "gearlib.model._derived"
 SHIPPED_PATH = _HERE / "_derived.py"
 
 
@@ -88,8 +88,8 @@ def generate_source(key: str | None = None) -> str:
     header = [
         '"""Numeric functions of the equations of motion, generated from the SymPy derivation.',
         "",
-        "Do not edit: ``python -m gearlib.codegen`` (``make derived``) rewrites this file from",
-        ":func:`gearlib.equations.derive_equations`; :mod:`gearlib.codegen` says when it is used.",
+        "Do not edit: ``python -m gearlib.model.codegen`` (``make derived``) rewrites this file from",
+        ":func:`gearlib.model.equations.derive_equations`; :mod:`gearlib.model.codegen` says when it is used.",
         '"""',
         "# fmt: off",
         "# ruff: noqa",
@@ -165,7 +165,7 @@ def numeric_model(key: str | None = None) -> types.ModuleType:
 
 
 def write_shipped_module(path: Path = SHIPPED_PATH) -> Path:
-    """Regenerate the module shipped with the package (``gearlib/_derived.py``)."""
+    """Regenerate the module shipped with the package (``gearlib/model/_derived.py``)."""
     path.write_text(generate_source(), encoding="utf-8")
     return path
 

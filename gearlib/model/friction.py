@@ -21,13 +21,13 @@ Eq. (14) as printed adds T_fg with the pinion's sign (-rho_g mu N), which gives
 P_f = -mu N (rho_p omega_p + rho_g omega_g), positive for half of each cycle. The parameter
 ``friction_torque_sign`` selects the derived (``"dissipative"``) or the printed sign. The power is
 computed from the derived equations of motion, not from these lines, by
-:func:`gearlib.system.friction_power` (also ``gearlib.friction_power``); its tests check it against
+:func:`gearlib.model.system.friction_power` (also ``gearlib.friction_power``); its tests check it against
 -mu0 N |V_s| and never positive.
 
 Equal load sharing: N_i = N / n for the n pairs in contact, so F_f = N sum(mu_i) / n,
 T_fp = N sum(mu_i rho_p,i) / n and T_fg = N sum(mu_i rho_g,i) / n. The three load-normalised sums
 (:class:`FrictionFactors`) are what the equations of motion need. The variants of
-:class:`~gearlib.parameters.GearParameters` (load sharing, regularised sign, actual sliding
+:class:`~gearlib.model.parameters.GearParameters` (load sharing, regularised sign, actual sliding
 velocity) change these factors here and nowhere else.
 """
 
@@ -57,7 +57,7 @@ __all__ = [
 def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Friction arms rho_p,i and rho_g,i = N1N2 - rho_p,i of the two tooth pairs, m.
 
-    Returns arrays of shape (2, *t.shape); use :func:`gearlib.mesh.contact_positions` for which pairs
+    Returns arrays of shape (2, *t.shape); use :func:`gearlib.model.mesh.contact_positions` for which pairs
     are in contact.
     """
     rho_p, _ = contact_positions(t, p)

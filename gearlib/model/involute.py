@@ -1,7 +1,7 @@
 """The path of contact of two involute spur gears from their basic dimensions (Eqs. 1-3).
 
 Plain numbers in, plain numbers out, no other module of the package imported: both the parameter
-validation (:mod:`gearlib.parameters`) and the derived geometry (:mod:`gearlib.geometry`) use it, so
+validation (:mod:`gearlib.model.parameters`) and the derived geometry (:mod:`gearlib.model.geometry`) use it, so
 it sits below both.
 """
 

@@ -5,10 +5,10 @@ The derivation follows the free bodies of the two wheels, as in the paper's Eqs.
 * mesh deflection along the line of action  delta = r_bp theta_p - r_bg theta_g + y_p - y_g,
 * mesh force  N = K_m delta + C_m d(delta)/dt  (Eq. 8, all pairs together),
 * friction  F_f = mu N, T_fp = a_p N, T_fg = a_g N with the load-normalised factors of
-  :class:`gearlib.friction.FrictionFactors`,
+  :class:`gearlib.model.friction.FrictionFactors`,
 * motor law (Eq. 19)  T_p(t) = T_p0 + k_fb (omega_p - d(theta_p)/dt),
 
-with two errata corrected (see :mod:`gearlib.friction` and the book's chapter on the equations):
+with two errata corrected (see :mod:`gearlib.model.friction` and the book's chapter on the equations):
 the gear's friction torque enters with sign ``sigma`` (+1, dissipative; Eq. 14 prints -1), and the
 x equations carry x bearing terms (Eq. 17 prints y).
 
@@ -175,7 +175,7 @@ def _free_bodies(s: Any) -> tuple[tuple[Any, ...], Any, Any]:
     F_f, T_fp, T_fg = s.mu * N, s.a_p * N, s.a_g * N
     T_motor = s.T_p0 + s.k_fb * (s.omega_p - d(theta_p))
     # The mesh force pushes the pinion towards -y and the gear towards +y and resists the pinion's
-    # rotation; friction acts along x (+ on the pinion) and its torque is derived in gearlib.friction.
+    # rotation; friction acts along x (+ on the pinion) and its torque is derived in gearlib.model.friction.
     # Bearings act on each wheel's centre.
     eqs = (
         sp.Eq(s.I_p * d(d(theta_p)), T_motor - s.r_bp * N - T_fp),

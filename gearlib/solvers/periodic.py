@@ -5,7 +5,7 @@ mesh period. Over one period the solution map is affine, z(T) = Phi z(0) + c, wh
 monodromy matrix. The steady state is the fixed point z0 = (I - Phi)^-1 c; it exists and attracts
 every transient if all Floquet multipliers (eigenvalues of Phi) lie inside the unit circle
 (Vaishya & Singh 2001). The rigid-body rotation is not a problem: the reduced state of
-:mod:`gearlib.equations` has no neutral mode, and the motor law damps the remaining speed mode.
+:mod:`gearlib.model.equations` has no neutral mode, and the motor law damps the remaining speed mode.
 
 The period is broken at the switching instants (start/end of double contact, pitch-point crossings).
 Inside each smooth segment A(t) is affine in t, and the state is carried across short hops by the
@@ -26,10 +26,9 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from .equations import DOF_NAMES
-from .geometry import gear_geometry
-from .parameters import GearParameters
-from .system import GearSystem, gear_system
+from ..model.parameters import GearParameters
+from .response import DofAccess
+from ..model.system import GearSystem, Model, as_system
 
 __all__ = ["SteadyState", "ParametricInstabilityError", "periodic_steady_state", "floquet_multipliers", "is_stable"]
 
@@ -47,14 +46,14 @@ class ParametricInstabilityError(RuntimeError):
 
 
 @dataclass(frozen=True)
-class SteadyState:
+class SteadyState(DofAccess):
     """Periodic steady-state response over one mesh period.
 
     Attributes
     ----------
     params : parameters it was computed from.
     t : uniform sample times over one period [0, T), s.
-    state : reduced state at ``t``, shape (n_t, 11) (see :class:`gearlib.system.GearSystem`).
+    state : reduced state at ``t``, shape (n_t, 11) (see :class:`gearlib.model.system.GearSystem`).
     acceleration : accelerations of the six DOFs at ``t``, shape (6, n_t); rad/s^2 for the angles
         (theta_p, theta_g), m/s^2 for y_p, y_g, x_p, x_g.
     mesh_force : N at ``t``, N.
@@ -83,33 +82,33 @@ class SteadyState:
         """Largest Floquet multiplier modulus (< 1 for a stable steady state)."""
         return float(np.abs(self.floquet_multipliers[0]))
 
-    #: The harmonics are exact Fourier coefficients, not FFT bins (see :class:`gearlib.studies.Response`).
+    #: The harmonics are exact Fourier coefficients, not FFT bins (see :class:`gearlib.solvers.response.Response`).
     exact: ClassVar[bool] = True
 
     def harmonic_amplitudes(self, dof: str, orders: int = 3, n_periods: int | None = None) -> NDArray[np.float64]:
         """Single-sided amplitudes 2 |c_k| at k GMF, k = 1..orders, of a DOF's acceleration.
 
-        ``n_periods`` is accepted for the :class:`~gearlib.studies.Response` protocol; a periodic
+        ``n_periods`` is accepted for the :class:`~gearlib.solvers.response.Response` protocol; a periodic
         orbit's harmonics do not depend on it.
         """
-        return 2.0 * np.abs(self.harmonics[DOF_NAMES.index(dof), :orders])
+        return 2.0 * np.abs(self.harmonics[self.dof(dof), :orders])
 
     def peak_of(self, dof: str, n_periods: int | None = None) -> float:
         """max |a| of a DOF's acceleration over the period (with the one-sided limits at the jumps)."""
-        return float(self.peak[DOF_NAMES.index(dof)])
+        return float(self.peak[self.dof(dof)])
 
     def steady_series(self, dof: str, n_periods: int = 1) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Times (s, from the start of a mesh cycle) and accelerations over ``n_periods`` periods, closed
         by the first sample of the next period."""
-        i = DOF_NAMES.index(dof)
-        T = gear_geometry(self.params).mesh_period
+        i = self.dof(dof)
+        T = self.time_base.mesh_period
         t = (self.t[None, :] + T * np.arange(n_periods)[:, None]).ravel()
         a = np.tile(self.acceleration[i], n_periods)
         return np.append(t, n_periods * T), np.append(a, self.acceleration[i, 0])
 
     def spectrum_lines(self, dof: str, orders: int, n_periods: int | None = None) -> tuple[NDArray, NDArray]:
         """(frequency Hz, amplitude) of the exact mesh harmonics 1..orders."""
-        gmf = gear_geometry(self.params).gmf_hz
+        gmf = self.time_base.gmf_hz
         k = np.arange(1, min(orders, self.harmonics.shape[1]) + 1)
         return k * gmf, self.harmonic_amplitudes(dof, int(k[-1]))
 
@@ -206,19 +205,19 @@ def _require_piecewise_affine(p: GearParameters) -> None:
         raise ValueError(
             f"friction_sign_width={p.friction_sign_width!r}, sliding_velocity_source="
             f"{p.sliding_velocity_source!r}: the periodic solver needs the exact sign (width 0) on the "
-            "nominal sliding velocity; use gearlib.simulation.simulate for these friction variants"
+            "nominal sliding velocity; use gearlib.solvers.simulation.simulate for these friction variants"
         )
 
 
-def floquet_multipliers(p: GearParameters, hop_fraction: float = 1.0 / 32.0) -> NDArray[np.complex128]:
-    """Floquet multipliers of a parameter set alone (cheaper than a full steady state), sorted by modulus.
+def floquet_multipliers(model: Model, hop_fraction: float = 1.0 / 32.0) -> NDArray[np.complex128]:
+    """Floquet multipliers of a model alone (cheaper than a full steady state), sorted by modulus.
 
-    A parameter set is asymptotically stable when all moduli are below 1.
+    A model is asymptotically stable when all moduli are below 1.
     """
-    _require_piecewise_affine(p)
+    sys_ = as_system(model)
+    _require_piecewise_affine(sys_.params)
     if not 0.0 < hop_fraction <= 0.5:
         raise ValueError(f"hop_fraction={hop_fraction!r} is out of range: valid range is (0, 0.5]")
-    sys_ = gear_system(p)
     T = sys_.mesh_period
     seg_points = [
         np.linspace(sm.segment.t_start, sm.segment.t_end,
@@ -229,7 +228,7 @@ def floquet_multipliers(p: GearParameters, hop_fraction: float = 1.0 / 32.0) -> 
 
 
 def periodic_steady_state(
-    p: GearParameters,
+    model: Model,
     *,
     samples_per_period: int = 128,
     n_harmonics: int = 10,
@@ -241,7 +240,8 @@ def periodic_steady_state(
 
     Parameters
     ----------
-    p : GearParameters
+    model : GearSystem or GearParameters
+        The built model (:func:`~gearlib.model.system.gear_system`), or its parameters.
     samples_per_period : int
         Uniform samples of the returned time series (for plots and the peak).
     n_harmonics : int
@@ -265,8 +265,8 @@ def periodic_steady_state(
     monodromy matrix, the fixed point z* = (I - Phi)^-1 c, the orbit carried across the period from
     z* (:func:`_orbit_states`), then accelerations, harmonics and peak (:func:`_steady_state_of`).
     """
-    _check_settings(p, samples_per_period, n_harmonics, gauss_points, max_hop_fraction)
-    sys_ = gear_system(p)
+    sys_ = as_system(model)
+    _check_settings(sys_.params, samples_per_period, n_harmonics, gauss_points, max_hop_fraction)
     pieces = [(sm.segment.t_start, sm.segment.t_end) for sm in sys_.segments_reduced]
     march = _march_points(sys_.mesh_period, pieces, samples_per_period, gauss_points, max_hop_fraction)
     scale, props = _propagators(sys_, march.points)
@@ -318,7 +318,7 @@ def _march_points(T: float, pieces: Iterable[tuple[float, float]], samples_per_p
     """Each piece's start, the Gauss nodes of its panels, the uniform samples in it and its end.
 
     ``pieces`` are the (start, end) times, s, of the smooth pieces of a period of length T: the mesh
-    segments here, a period class's pieces in :mod:`gearlib.revolution`.
+    segments here, a period class's pieces in :mod:`gearlib.solvers.revolution`.
     """
     gl_x, gl_w = _gauss_legendre(gauss_points)
     t_uniform = np.arange(samples_per_period) * (T / samples_per_period)

@@ -35,17 +35,18 @@ import matplotlib
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
-from ._style import figure_legend, styled
-from ..geometry import gear_geometry
-from ..parameters import GearParameters
-from ..simulation import TimeResponse, simulate
-from ..studies import FrictionComparison, MeanSystemResponse, friction_comparison, mean_system_response
-from .friction import friction_force_torque_figure
-from .geometry import meshing_schematic
-from .model import six_dof_schematic
-from .modes import frequency_response_figure
-from .response import harmonic_bars_figure, spectrum_figure, time_response_figure
-from .stiffness import mesh_stiffness_figure
+from .figures._style import figure_legend, styled
+from .model.geometry import gear_geometry
+from .model.parameters import GearParameters
+from .solvers.simulation import TimeResponse, simulate
+from .studies.comparison import FrictionComparison, friction_comparison
+from .studies.modal_studies import MeanSystemResponse, mean_system_response
+from .figures.friction import friction_force_torque_figure
+from .figures.geometry import meshing_schematic
+from .figures.model import six_dof_schematic
+from .figures.modes import frequency_response_figure
+from .figures.response import harmonic_bars_figure, spectrum_figure, time_response_figure
+from .figures.stiffness import mesh_stiffness_figure
 
 __all__ = [
     "PaperFigure", "PAPER_FIGURE_SET", "FORMATS", "LAYOUTS", "PNG_DPI", "SLIDE_SIZE_IN", "draw_paper_figure",

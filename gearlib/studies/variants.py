@@ -2,7 +2,7 @@
 
 The paper reports friction more than doubling the pinion's Y amplitude and raising 3 x GMF in Y from
 24 to 937. Our model (equal load sharing, derived signs) gives almost no change in Y. Each plausible
-difference is a documented field of :class:`~gearlib.parameters.GearParameters`; this module runs
+difference is a documented field of :class:`~gearlib.model.parameters.GearParameters`; this module runs
 them all with and without friction and reports which of the paper's numbers move.
 """
 
@@ -12,10 +12,11 @@ from concurrent.futures import Executor
 from dataclasses import dataclass
 from typing import Any
 
-from .paper import FRICTION_PEAK_FACTOR, PAPER
+from ..paper import FRICTION_PEAK_FACTOR, PAPER
 from .parallel import map_points
-from .parameters import GearParameters
-from .studies import FrictionComparison, Response, friction_comparison
+from ..model.parameters import GearParameters
+from ..solvers.response import Response
+from .comparison import FrictionComparison, friction_comparison
 
 __all__ = ["VARIANTS", "VariantResult", "friction_variant_study"]
 
@@ -42,7 +43,7 @@ class VariantResult:
     Attributes
     ----------
     name, description : the variant.
-    comparison : its :class:`~gearlib.studies.FrictionComparison`.
+    comparison : its :class:`~gearlib.studies.comparison.FrictionComparison`.
 
     The properties read the pinion's Y/X accelerations (m/s^2) off the comparison.
     """
@@ -96,9 +97,9 @@ def _variant(p: GearParameters, name: str) -> VariantResult:
 def friction_variant_study(
     p: GearParameters | None = None, names: tuple[str, ...] | None = None, *, executor: Executor | None = None,
 ) -> list[VariantResult]:
-    """:func:`~gearlib.studies.friction_comparison` of each variant (default: all of :data:`VARIANTS`).
+    """:func:`~gearlib.studies.comparison.friction_comparison` of each variant (default: all of :data:`VARIANTS`).
 
-    ``executor``: see :mod:`gearlib.parallel` (serial by default; the two nonlinear variants are
+    ``executor``: see :mod:`gearlib.studies.parallel` (serial by default; the two nonlinear variants are
     time integrations and take most of the time, so two workers nearly halve it)."""
     p = GearParameters() if p is None else p
     names = tuple(VARIANTS) if names is None else names

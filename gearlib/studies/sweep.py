@@ -1,6 +1,6 @@
 """Parameter studies the paper could not afford: speed sweeps and stability charts.
 
-Both are loops over the exact periodic solver (:mod:`gearlib.periodic`), so each point costs a few
+Both are loops over the exact periodic solver (:mod:`gearlib.solvers.periodic`), so each point costs a few
 milliseconds instead of a long time integration through the transient.
 """
 
@@ -12,11 +12,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .equations import DOF_NAMES
-from .modal import modal_analysis
+from ..model.equations import DOF_NAMES
+from ..solvers.modal import modal_analysis
 from .parallel import map_points
-from .parameters import GearParameters
-from .periodic import floquet_multipliers, is_stable, periodic_steady_state
+from ..model.parameters import GearParameters
+from ..solvers.periodic import floquet_multipliers, is_stable, periodic_steady_state
 
 __all__ = ["SpeedSweep", "StabilityMap", "speed_sweep", "stability_map", "resonance_speeds"]
 
@@ -33,7 +33,7 @@ class SpeedSweep:
     amplitudes : dict DOF name -> array (n_speeds, orders) of acceleration amplitudes at k GMF
         (rad/s^2 for angles, m/s^2 for translations).
     spectral_radius : largest Floquet multiplier modulus at each speed.
-    stable : spectral_radius < 1 (see :func:`gearlib.periodic.is_stable`). Amplitudes at unstable speeds are those of the (unstable, never
+    stable : spectral_radius < 1 (see :func:`gearlib.solvers.periodic.is_stable`). Amplitudes at unstable speeds are those of the (unstable, never
         reached) periodic orbit and are shown as such, not as a response.
     mode_frequencies_hz : natural frequencies of the mean system, Hz (they do not depend on speed).
     """
@@ -68,7 +68,7 @@ def speed_sweep(
     """Steady-state harmonic amplitudes at ``orders`` multiples of GMF for each pinion speed.
 
     ``executor``: any :class:`concurrent.futures.Executor` to run the speeds on (see
-    :mod:`gearlib.parallel`); serial by default, the same result either way.
+    :mod:`gearlib.studies.parallel`); serial by default, the same result either way.
     """
     speeds = _validated_speeds(speeds_rpm)
     for d in dofs:
@@ -127,7 +127,7 @@ def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: A
                   executor: Executor | None = None) -> StabilityMap:
     """Spectral radius of the monodromy matrix over (``name`` value, speed).
 
-    ``executor`` runs one row (one ``name`` value) per task (:mod:`gearlib.parallel`).
+    ``executor`` runs one row (one ``name`` value) per task (:mod:`gearlib.studies.parallel`).
 
     Raises
     ------

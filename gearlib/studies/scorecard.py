@@ -14,14 +14,15 @@ from functools import lru_cache
 
 import numpy as np
 
-from .equations import DOF_NAMES, REDUCED_POSITION_NAMES
-from .geometry import gear_geometry
+from ..model.equations import DOF_NAMES, REDUCED_POSITION_NAMES
+from ..model.geometry import gear_geometry
 from .identification import DEFAULT_FIT_MODES, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
-from .modal import modal_analysis
-from .paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
-from .parameters import GearParameters
-from .studies import Response, friction_comparison
-from .system import gear_system
+from ..solvers.modal import modal_analysis
+from ..paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
+from ..model.parameters import GearParameters
+from ..solvers.response import Response
+from .comparison import friction_comparison
+from ..model.system import gear_system
 
 __all__ = ["PAPER", "FIGURES", "FIGURE_VERDICTS", "figure_verdicts", "BASES", "ScoreRow", "score_rows", "verdict", "scorecard", "fitted_modes",
            "structurally_zero_dofs"]
@@ -119,7 +120,7 @@ def _bearing_fit(p: GearParameters) -> tuple[float, float, tuple[int, int]]:
 
 
 #: Fields the fit cannot see: the bearing stiffness it solves for, and friction, which the mean
-#: (modal) system leaves out by definition (:meth:`gearlib.system.GearSystem.mean_coefficients`).
+#: (modal) system leaves out by definition (:meth:`gearlib.model.system.GearSystem.mean_coefficients`).
 _NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load_sharing",
                    "friction_sign_width", "sliding_velocity_source")
 
@@ -127,7 +128,7 @@ _NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load
 def fitted_modes(p: GearParameters) -> tuple[int, ...]:
     """Mode numbers (1-based, by frequency) that ``p``'s bearing stiffness was identified from.
 
-    Those of :func:`gearlib.identification.fit_bearing_stiffness` (the paper's two frequencies) when
+    Those of :func:`gearlib.studies.identification.fit_bearing_stiffness` (the paper's two frequencies) when
     ``p.k_bx`` and ``p.k_by`` are that fit to two significant digits (as the defaults are); none
     when the bearing stiffness was set otherwise. For the defaults' base that the fit gives the
     defaults is a fact checked once by the tests (``DEFAULT_FIT_MODES``), not refitted on every call;
@@ -184,7 +185,7 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     def response_basis(dof: str, friction: bool) -> str:
         return "structural" if not friction and dof in zero_dofs else "independent"
 
-    fit_reason = "the bearing stiffness was identified from this number (gearlib.identification)"
+    fit_reason = "the bearing stiffness was identified from this number (gearlib.studies.identification)"
     add("contact_ratio", "contact ratio", PAPER["contact_ratio"], g.contact_ratio,
         "derived from Table 1's geometry; the printed value differs in the 4th digit", "geometry")
     add("gear_speed_rpm", "gear speed (rpm)", PAPER["gear_speed_rpm"], g.n_g_rpm,
@@ -230,8 +231,8 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
 
 def _shape_check(name: str, p: GearParameters) -> tuple[bool, str]:
     """The computed shape checks of the paper's input figures (2, 3a, 3b): (passes, what was found)."""
-    from .friction import friction_factors
-    from .mesh import mesh_stiffness, pairs_in_contact, pitch_point_times, static_mesh_load
+    from ..model.friction import friction_factors
+    from ..model.mesh import mesh_stiffness, pairs_in_contact, pitch_point_times, static_mesh_load
 
     g = gear_geometry(p)
     t = (np.arange(20000) + 0.5) * g.mesh_period / 20000

@@ -2,8 +2,8 @@
 
 The paper uses one constant stiffness per tooth pair, ``k_pair = 1e7 N/m``, and gives neither face
 width nor material. This module computes what the tooth geometry of Table 1 implies instead, with
-the potential-energy (PE) method, for a pair whose pinion tooth may carry a root crack, and the
-ISO 6336-1 (method B) single stiffness as an independent reference.
+the potential-energy (PE) method, for a pair whose pinion tooth may carry a root crack. The
+ISO 6336-1 (method B) single stiffness, its independent reference, is :mod:`gearlib.model.iso6336`.
 
 Model
 -----
@@ -64,14 +64,6 @@ models, the crack leaves the Hertzian and axial-compression terms unchanged, and
 term (a property of the gear body under the tooth, not of the cantilever's sections) is kept at its
 healthy value.
 
-ISO 6336-1
-----------
-c'_th = 1 / q', q' = C1 + C2/z_n1 + C3/z_n2 + C4 x1 + C5 x1/z_n1 + C6 x2 + C7 x2/z_n2 + C8 x1^2 + C9 x2^2
-(mm um / N), c' = c'_th C_M C_R C_B cos(beta), C_M = 0.8 and C_R = 1 for solid discs,
-C_B = [1 + 0.5 (1.2 - h_fP/m)] [1 - 0.02 (20 deg - alpha_Pn)] (ISO 6336-1:2006, method B;
-coefficients as implemented and checked against ISO/TR 6336-30 in G. Reboucas' Drivetrain code).
-ISO's subscript 1 is the wheel with fewer teeth (here the paper's driven gear, z = 47).
-
 Inputs not in the paper
 -----------------------
 Face width, Young's modulus, Poisson's ratio, the basic rack's dedendum and tip radius, and the bore
@@ -97,7 +89,6 @@ Liang X., Zuo M.J., Pandey M. (2014) Analytical evaluation of time-varying mesh 
 planetary gear system. Mech. Mach. Theory 76, 20-38.
 Ma H., Pang X., Feng R., Song R., Wen B. (2015) Improved time-varying mesh stiffness model of cracked
 spur gears. Eng. Fail. Anal. 55, 271-287.
-ISO 6336-1:2006 Calculation of load capacity of spur and helical gears - Part 1.
 """
 
 from __future__ import annotations
@@ -120,7 +111,6 @@ __all__ = [
     "ToothGeometry",
     "PairToothGeometry",
     "ToothCompliances",
-    "ISO6336Stiffness",
     "tooth_geometry",
     "max_crack_depth",
     "pair_stiffnesses",
@@ -128,8 +118,6 @@ __all__ = [
     "tooth_compliances",
     "pair_stiffness",
     "pe_mesh_stiffness",
-    "iso6336_stiffness",
-    "iso6336_single_pair_stiffness",
 ]
 
 #: Gauss-Legendre nodes per integration interval; the integrands are smooth on each interval (the
@@ -148,10 +136,6 @@ _SAINSOT = np.array(
     ]
 )
 
-#: ISO 6336-1 method B, C1..C9 of q' (mm um / N).
-_ISO_C = (0.04723, 0.15551, 0.25791, -0.00635, -0.11654, -0.00193, -0.24188, 0.00529, 0.00182)
-#: Young's modulus of steel behind ISO's c' (N/mm^2 -> Pa), the reference of its material scaling.
-_ISO_E_STEEL = 2.06e11
 
 
 def _check(name: str, value: object, lo: float, hi: float, *, closed_lo: bool = False, closed_hi: bool = False) -> None:
@@ -526,7 +510,7 @@ def _arms(rho_p: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDA
     if np.any(bad):
         raise ValueError(
             f"rho_p={float(rho[bad].ravel()[0])!r} m is outside the path of contact: valid range is "
-            f"[{lo:.6g}, {hi:.6g}] m (AC to AC + AB, gearlib.geometry)"
+            f"[{lo:.6g}, {hi:.6g}] m (AC to AC + AB, gearlib.model.geometry)"
         )
     return rho, g.n1n2 - rho
 
@@ -540,7 +524,7 @@ def tooth_compliances(
     ----------
     rho_p : array_like
         Pinion arm of the contact point, distance from N1 along the line of action, m; within the
-        path of contact [AC, AC + AB] (:func:`gearlib.mesh.contact_positions` gives it in time).
+        path of contact [AC, AC + AB] (:func:`gearlib.model.mesh.contact_positions` gives it in time).
     p : GearParameters
         Gear pair (Table 1 geometry).
     tooth : ToothProperties
@@ -616,7 +600,7 @@ def pair_stiffnesses(
     """PE stiffness of each tracked tooth pair at time ``t`` (s), N/m, and which pairs are in contact.
 
     Both arrays have shape (2, *t.shape); a pair out of contact has stiffness 0. The pairs follow the
-    nominal rotation of :func:`gearlib.mesh.contact_positions`. ``cracked`` (booleans broadcastable to
+    nominal rotation of :func:`gearlib.model.mesh.contact_positions`. ``cracked`` (booleans broadcastable to
     that shape) marks the pairs whose pinion tooth carries ``crack``; by default
     :func:`cracked_pairs` (pinion tooth 0 is cracked).
     """
@@ -641,80 +625,3 @@ def pe_mesh_stiffness(
     """Mesh stiffness K_m(t), N/m: the PE pair stiffness summed over the pairs in contact
     (:func:`pair_stiffnesses`). Without a crack K_m is mesh-periodic."""
     return pair_stiffnesses(t, p, tooth, crack)[0].sum(axis=0)
-
-
-@dataclass(frozen=True)
-class ISO6336Stiffness:
-    """ISO 6336-1 (method B) single stiffness of a tooth pair of solid spur gears.
-
-    Attributes
-    ----------
-    q_prime : float
-        Minimum flexibility of a tooth pair q', mm um / N (steel/steel).
-    c_th : float
-        Theoretical single stiffness c'_th = 1 / q', N / (mm um) (steel/steel).
-    c_M, c_R, c_B : float
-        Correction factor (0.8, theory to measurement, solid discs), gear-blank factor (1, solid
-        discs), basic-rack factor [1 + 0.5 (1.2 - h_fP/m)] [1 - 0.02 (20 - alpha_Pn)].
-    c_prime : float
-        Single stiffness c' = c'_th C_M C_R C_B cos(beta), beta = 0, N / (mm um) (steel/steel).
-    material_factor : float
-        E / E_steel with E_steel = 206 GPa, applied to both per-pair stiffnesses below.
-    face_width : float
-        b, m.
-    """
-
-    q_prime: float
-    c_th: float
-    c_M: float
-    c_R: float
-    c_B: float
-    c_prime: float
-    material_factor: float
-    face_width: float
-
-    @property
-    def single_pair(self) -> float:
-        """c' b, N/m: ISO's maximum stiffness of one tooth pair."""
-        return self.c_prime * self._per_unit
-
-    @property
-    def theoretical_single_pair(self) -> float:
-        """c'_th b, N/m: without ISO's theory-to-measurement correction C_M and rack factor C_B."""
-        return self.c_th * self._per_unit
-
-    @property
-    def _per_unit(self) -> float:
-        # 1 N/(mm um) is 1e9 N/m per metre of face width.
-        return 1e9 * self.face_width * self.material_factor
-
-
-def iso6336_stiffness(p: GearParameters, tooth: ToothProperties = ToothProperties()) -> ISO6336Stiffness:
-    """ISO 6336-1 method B single stiffness of the pair (spur gears, zero profile shift).
-
-    z_n = z for spur gears, and ISO's wheel 1 is the one with fewer teeth (the paper's driven gear
-    here). The per-pair values scale ISO's steel/steel stiffness by E / 206 GPa. ISO's c' holds for
-    a line load F_t K_A / b >= 100 N/mm and is reduced in proportion below it; that reduction needs the
-    load and is not applied here.
-    """
-    z1, z2 = sorted((p.z_p, p.z_g))
-    c1, c2, c3 = _ISO_C[:3]  # the profile-shift terms C4..C9 vanish for x1 = x2 = 0
-    q_prime = c1 + c2 / z1 + c3 / z2
-    c_th = 1.0 / q_prime
-    c_m, c_r = 0.8, 1.0
-    c_b = (1.0 + 0.5 * (1.2 - tooth.dedendum_coefficient)) * (1.0 - 0.02 * (20.0 - p.alpha_deg))
-    return ISO6336Stiffness(
-        q_prime=q_prime,
-        c_th=c_th,
-        c_M=c_m,
-        c_R=c_r,
-        c_B=c_b,
-        c_prime=c_th * c_m * c_r * c_b,
-        material_factor=tooth.youngs_modulus / _ISO_E_STEEL,
-        face_width=tooth.face_width,
-    )
-
-
-def iso6336_single_pair_stiffness(p: GearParameters, tooth: ToothProperties = ToothProperties()) -> float:
-    """ISO 6336-1 single stiffness of one tooth pair, c' b, N/m (see :func:`iso6336_stiffness`)."""
-    return iso6336_stiffness(p, tooth).single_pair

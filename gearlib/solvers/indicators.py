@@ -2,7 +2,7 @@
 
 The input is a signal sampled uniformly over exactly one period of rotation of the shaft whose gear is
 watched: a time-synchronous average, or the exact steady state over one pinion revolution of
-:mod:`gearlib.revolution` (:meth:`~gearlib.revolution.RevolutionSteadyState.revolution_signal`).
+:mod:`gearlib.solvers.revolution` (:meth:`~gearlib.solvers.revolution.RevolutionSteadyState.revolution_signal`).
 Such a record is periodic, so its discrete Fourier transform has a line exactly at every shaft order
 m (m cycles per revolution) and the mesh harmonics sit at the orders k z (z teeth); no window is
 applied and nothing leaks.

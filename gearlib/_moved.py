@@ -1,0 +1,54 @@
+"""The module paths of gearlib 0.1, before the package was split into model, solvers and studies.
+
+``import gearlib.periodic`` (and every other old path) still works for one release: it returns the
+module at its new home and warns (DeprecationWarning) that the path will be removed in gearlib 0.3.
+Code should import from the front door (``gearlib``, ``gearlib.figures``, ``gearlib.widgets``).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.abc
+import importlib.machinery
+import importlib.util
+import sys
+import types
+import warnings
+
+__all__ = ["MOVED", "install"]
+
+#: Old module path -> new one.
+MOVED: dict[str, str] = {
+    f"gearlib.{old}": f"gearlib.{new}" for old, new in {
+        "involute": "model.involute", "parameters": "model.parameters", "geometry": "model.geometry",
+        "mesh": "model.mesh", "tooth_stiffness": "model.tooth_stiffness", "friction": "model.friction",
+        "equations": "model.equations", "codegen": "model.codegen", "system": "model.system",
+        "modal": "solvers.modal", "periodic": "solvers.periodic", "revolution": "solvers.revolution",
+        "simulation": "solvers.simulation", "spectra": "solvers.spectra", "indicators": "solvers.indicators",
+        "parallel": "studies.parallel", "sweep": "studies.sweep", "cracked_tooth": "studies.cracked_tooth",
+        "identification": "studies.identification", "variants": "studies.variants",
+        "scorecard": "studies.scorecard", "figures.paper_figures": "course_kit",
+    }.items()
+}
+
+
+class _MovedModules(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    def find_spec(self, fullname: str, path: object = None, target: object = None) -> importlib.machinery.ModuleSpec | None:
+        if fullname in MOVED:
+            return importlib.util.spec_from_loader(fullname, self)
+        return None
+
+    def create_module(self, spec: importlib.machinery.ModuleSpec) -> types.ModuleType:
+        new = MOVED[spec.name]
+        warnings.warn(f"{spec.name} moved to {new} (gearlib 0.2); the old path will be removed in gearlib 0.3. "
+                      "Import from gearlib, gearlib.figures or gearlib.widgets.", DeprecationWarning, stacklevel=2)
+        return importlib.import_module(new)
+
+    def exec_module(self, module: types.ModuleType) -> None:
+        pass  # the module at its new home is already executed
+
+
+def install() -> None:
+    """Put the finder on ``sys.meta_path`` (once)."""
+    if not any(isinstance(f, _MovedModules) for f in sys.meta_path):
+        sys.meta_path.append(_MovedModules())
