@@ -179,9 +179,9 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
         "widgets: message_figure": (
             lambda: response.message_figure("No steady state for these parameters:\nparametric instability."),
             ["response.message_figure"]),
-        "beyond: periodic_check_figure": (
-            lambda: sw.periodic_check_figure(steady().ss64, time_runs().run72, dof="y_p"),
-            ["sweep.periodic_check_figure"]),
+        "beyond: convergence_check_figure": (
+            lambda: sw.convergence_check_figure(steady().ss64, time_runs().run72, dof="y_p"),
+            ["sweep.convergence_check_figure"]),
         "beyond: floquet_multipliers_figure": (_multipliers, ["sweep.floquet_multipliers_figure"]),
         "beyond: order_plot_figure": (_order_plot, ["sweep.order_plot_figure"]),
         "beyond: stability_chart_figure": (_stability_chart, ["sweep.stability_chart_figure"]),

@@ -15,7 +15,7 @@ from gearlib.figures.sweep import (
     ORDER_COLORS,
     floquet_multipliers_figure,
     order_plot_figure,
-    periodic_check_figure,
+    convergence_check_figure,
     stability_chart_figure,
 )
 from gearlib.solvers.periodic import floquet_multipliers, periodic_steady_state
@@ -56,15 +56,15 @@ def run():
 
 
 # --- Periodic orbit against the time integration ---------------------------------------------------
-def test_periodic_check_figure(steady, run):
-    fig = periodic_check_figure(steady, run, dof="x_p")
+def test_convergence_check_figure(steady, run):
+    fig = convergence_check_figure(steady, run, dof="x_p")
     assert_labelled(fig)
     assert len(fig.axes) == 2 and "m/s" in fig.axes[0].get_ylabel()
 
 
 @pytest.mark.parametrize("dof", ["y_p", "x_p", "theta_g"])
-def test_periodic_check_figure_data(steady, run, dof):
-    fig = periodic_check_figure(steady, run, dof=dof)
+def test_convergence_check_figure_data(steady, run, dof):
+    fig = convergence_check_figure(steady, run, dof=dof)
     ax1, ax2 = fig.axes
     T = measured_mesh_period(DEFAULT)
     i = DOF_NAMES.index(dof)
@@ -99,15 +99,15 @@ def test_periodic_check_figure_data(steady, run, dof):
     assert number(guide.get_label().split("=")[-1]) == pytest.approx(rho, abs=5e-4)
 
 
-def test_periodic_check_figure_rejects_mismatched_runs(steady):
+def test_convergence_check_figure_rejects_mismatched_runs(steady):
     T = gear_geometry(DEFAULT).mesh_period
     with pytest.raises(ValueError, match="samples_per_period"):
-        periodic_check_figure(steady, simulate(DEFAULT, t_end=3 * T, method="LSODA", rtol=1e-5, samples_per_period=16))
+        convergence_check_figure(steady, simulate(DEFAULT, t_end=3 * T, method="LSODA", rtol=1e-5, samples_per_period=16))
     with pytest.raises(ValueError, match="whole number"):
-        periodic_check_figure(steady, simulate(DEFAULT, t_end=3.5 * T, method="LSODA", rtol=1e-5,
+        convergence_check_figure(steady, simulate(DEFAULT, t_end=3.5 * T, method="LSODA", rtol=1e-5,
                                                samples_per_period=32))
     with pytest.raises(ValueError, match="dof"):
-        periodic_check_figure(steady, None, dof="z")  # type: ignore[arg-type]
+        convergence_check_figure(steady, None, dof="z")  # type: ignore[arg-type]
 
 
 # --- Floquet multipliers --------------------------------------------------------------------------

@@ -20,10 +20,11 @@ from ..model.equations import DOF_NAMES
 from ..solvers.periodic import SteadyState
 from ..solvers.simulation import TimeResponse
 from ..studies.sweep import SpeedSweep, StabilityMap
+from .._lazy import deprecated_alias
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, legend_off_data, log_axis, new_axes, new_figure, styled
 
 __all__ = [
-    "periodic_check_figure",
+    "convergence_check_figure",
     "floquet_multipliers_figure",
     "order_plot_figure",
     "stability_chart_figure",
@@ -70,7 +71,7 @@ def _dof_check(dof: str) -> int:
 
 
 @styled
-def periodic_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", fig: Figure | None = None) -> Figure:
+def convergence_check_figure(ss: SteadyState, run: TimeResponse, dof: str = "y_p", fig: Figure | None = None) -> Figure:
     """Periodic orbit against a time integration started from static equilibrium.
 
     Top: the run's last mesh period (markers) on the periodic orbit (line). Bottom: the largest
@@ -305,3 +306,8 @@ def stability_chart_figure(
     if handles:
         figure_legend(fig, handles)
     return fig
+
+
+#: Former name of :func:`convergence_check_figure` (it shared its name with
+#: :func:`gearlib.figures.response.periodic_check_figure`; removed in gearlib 0.3).
+periodic_check_figure = deprecated_alias(convergence_check_figure, "gearlib.figures.sweep.periodic_check_figure")

@@ -25,7 +25,7 @@ from .involute import contact_path
 from ..paper import PRINTED_CONTACT_RATIO
 from .parameters import GearParameters
 
-__all__ = ["Geometry", "gear_geometry", "contact_path_of", "contact_ratio_of", "valid_addendum_range",
+__all__ = ["Geometry", "TimeBase", "gear_geometry", "contact_path_of", "contact_ratio_of", "valid_addendum_range",
            "PRINTED_CONTACT_RATIO"]
 
 
