@@ -43,6 +43,7 @@ from ..solvers.indicators import ConditionIndicators
 from ..model.mesh import N_PAIRS, mean_mesh_stiffness, mesh_damping_coefficient, mesh_segments, period_average
 from .parallel import map_points
 from ..model.parameters import GearParameters
+from ..model.system import Model, as_parameters
 from ..solvers.revolution import PeriodClass, RevolutionMesh, RevolutionSteadyState, revolution_steady_states
 from ..model.system import MeshCoefficients
 from ..model.tooth_stiffness import Crack, ToothProperties, max_crack_depth, pair_stiffness, pair_stiffnesses, pe_mesh_stiffness
@@ -132,7 +133,7 @@ def _checked_crack(p: GearParameters, depth: float, angle_deg: float, tooth: Too
 
 
 def cracked_mesh(
-    p: GearParameters, depth: float = 0.0, *, angle_deg: float = 45.0, tooth: ToothProperties | None = None,
+    model: Model, depth: float = 0.0, *, angle_deg: float = 45.0, tooth: ToothProperties | None = None,
     scale_to_paper: bool = True,
 ) -> CrackedMesh:
     """The revolution mesh of ``p`` with a root crack of ``depth`` (m) at ``angle_deg`` on one pinion tooth.
@@ -140,6 +141,7 @@ def cracked_mesh(
     Raises ValueError for a depth outside [0, :func:`~gearlib.model.tooth_stiffness.max_crack_depth`] (the
     crack model's limit) or a bad angle (from :class:`~gearlib.model.tooth_stiffness.Crack`).
     """
+    p = as_parameters(model)
     tooth = ToothProperties() if tooth is None else tooth
     crack = _checked_crack(p, depth, angle_deg, tooth)
     healthy, scale = _healthy(p, tooth, scale_to_paper)
@@ -194,7 +196,7 @@ def _crack_row(q: GearParameters, depths: list[float], angle_deg: float, tooth: 
 
 
 def crack_depth_sweep(
-    p: GearParameters, depths: ArrayLike, mu0: ArrayLike | None = None, *, dof: str = "y_p",
+    model: Model, depths: ArrayLike, mu0: ArrayLike | None = None, *, dof: str = "y_p",
     angle_deg: float = 45.0, tooth: ToothProperties | None = None, scale_to_paper: bool = True,
     executor: Executor | None = None,
 ) -> CrackSweep:
@@ -206,6 +208,7 @@ def crack_depth_sweep(
     (:mod:`gearlib.studies.parallel`) every (mu0, depth) point is one task that computes its own; the
     result is the same.
     """
+    p = as_parameters(model)
     d = np.asarray(depths, dtype=float).ravel()
     if d.size == 0 or not np.all(np.isfinite(d)):
         raise ValueError(f"depths={depths!r} is invalid: a non-empty list of finite depths, m")
@@ -228,9 +231,10 @@ def crack_depth_sweep(
     return CrackSweep(p, dof, d, mus, indicators, states)
 
 
-def crack_indicators(p: GearParameters, depth: float, *, dof: str = "y_p", angle_deg: float = 45.0,
+def crack_indicators(model: Model, depth: float, *, dof: str = "y_p", angle_deg: float = 45.0,
                      tooth: ToothProperties | None = None, scale_to_paper: bool = True) -> ConditionIndicators:
     """Condition indicators of ``dof``'s steady acceleration over a revolution, for one crack depth (m)."""
+    p = as_parameters(model)
     sweep = crack_depth_sweep(p, [depth], [p.mu0], dof=dof, angle_deg=angle_deg, tooth=tooth,
                               scale_to_paper=scale_to_paper)
     return sweep.indicators[0][0]

@@ -27,6 +27,7 @@ from ..model.geometry import gear_geometry
 from ..solvers.modal import modal_analysis
 from ..paper import PAPER_FREQUENCIES_HZ
 from ..model.parameters import GearParameters
+from ..model.system import Model, as_parameters
 from .modal_studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
 
 __all__ = [
@@ -268,13 +269,14 @@ class IdentificationStudy:
 
 
 def identification_study(
-    p: GearParameters, k_by_values: ArrayLike | None = None, k_grid: ArrayLike | None = None, *,
+    model: Model, k_by_values: ArrayLike | None = None, k_grid: ArrayLike | None = None, *,
     executor: Executor | None = None,
 ) -> IdentificationStudy:
     """Modes against k_by at ``p``'s k_bx (default 1e6-1e10 N/m, 121 values) and the highest mode
     over a square grid of both stiffnesses (default 1e6-1e10 N/m, 17 a side).
 
     ``executor``: see :mod:`gearlib.studies.parallel` (serial by default)."""
+    p = as_parameters(model)
     k_by = np.sort(positive_stiffnesses(np.logspace(6, 10, 121) if k_by_values is None else k_by_values,
                                         "k_by_values", at_least=2))
     grid = np.sort(positive_stiffnesses(np.logspace(6, 10, 17) if k_grid is None else k_grid, "k_grid", at_least=2))

@@ -16,6 +16,7 @@ from ..model.equations import DOF_NAMES
 from ..solvers.modal import modal_analysis
 from .parallel import map_points
 from ..model.parameters import GearParameters
+from ..model.system import Model, as_parameters
 from ..solvers.periodic import floquet_multipliers, is_stable, periodic_steady_state
 
 __all__ = ["SpeedSweep", "StabilityMap", "speed_sweep", "stability_map", "resonance_speeds"]
@@ -62,7 +63,7 @@ def _speed_point(p: GearParameters, n_p_rpm: float, orders: int,
 
 
 def speed_sweep(
-    p: GearParameters, speeds_rpm: ArrayLike, *, orders: int = 3, dofs: tuple[str, ...] = ("y_p", "x_p"),
+    model: Model, speeds_rpm: ArrayLike, *, orders: int = 3, dofs: tuple[str, ...] = ("y_p", "x_p"),
     executor: Executor | None = None,
 ) -> SpeedSweep:
     """Steady-state harmonic amplitudes at ``orders`` multiples of GMF for each pinion speed.
@@ -70,6 +71,7 @@ def speed_sweep(
     ``executor``: any :class:`concurrent.futures.Executor` to run the speeds on (see
     :mod:`gearlib.studies.parallel`); serial by default, the same result either way.
     """
+    p = as_parameters(model)
     speeds = _validated_speeds(speeds_rpm)
     for d in dofs:
         if d not in DOF_NAMES:
@@ -89,8 +91,9 @@ def speed_sweep(
     )
 
 
-def resonance_speeds(p: GearParameters, orders: int = 3) -> dict[int, NDArray[np.float64]]:
+def resonance_speeds(model: Model, orders: int = 3) -> dict[int, NDArray[np.float64]]:
     """Pinion speeds (rpm) at which k GMF meets a natural frequency: k z_p n / 60 = f_mode."""
+    p = as_parameters(model)
     f = modal_analysis(p).frequencies_hz()
     return {k: 60.0 * f / (k * p.z_p) for k in range(1, orders + 1)}
 
@@ -123,7 +126,7 @@ def _stability_row(base: GearParameters, speeds_rpm: list[float]) -> list[float]
     return [float(abs(floquet_multipliers(base.replace(n_p_rpm=n))[0])) for n in speeds_rpm]
 
 
-def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: ArrayLike, *,
+def stability_map(model: Model, speeds_rpm: ArrayLike, name: str, values: ArrayLike, *,
                   executor: Executor | None = None) -> StabilityMap:
     """Spectral radius of the monodromy matrix over (``name`` value, speed).
 
@@ -134,6 +137,7 @@ def stability_map(p: GearParameters, speeds_rpm: ArrayLike, name: str, values: A
     ValueError
         Unknown field name or a value outside its valid range (the parameter object checks it).
     """
+    p = as_parameters(model)
     speeds = _validated_speeds(speeds_rpm)
     vals = np.atleast_1d(np.asarray(values, dtype=float))
     if name not in p.as_dict():

@@ -15,6 +15,7 @@ from typing import Any
 from ..paper import FRICTION_PEAK_FACTOR, PAPER
 from .parallel import map_points
 from ..model.parameters import GearParameters
+from ..model.system import Model, as_parameters
 from ..solvers.response import Response
 from .comparison import FrictionComparison, friction_comparison
 
@@ -95,13 +96,13 @@ def _variant(p: GearParameters, name: str) -> VariantResult:
 
 
 def friction_variant_study(
-    p: GearParameters | None = None, names: tuple[str, ...] | None = None, *, executor: Executor | None = None,
+    model: Model | None = None, names: tuple[str, ...] | None = None, *, executor: Executor | None = None,
 ) -> list[VariantResult]:
     """:func:`~gearlib.studies.comparison.friction_comparison` of each variant (default: all of :data:`VARIANTS`).
 
     ``executor``: see :mod:`gearlib.studies.parallel` (serial by default; the two nonlinear variants are
     time integrations and take most of the time, so two workers nearly halve it)."""
-    p = GearParameters() if p is None else p
+    p = GearParameters() if model is None else as_parameters(model)
     names = tuple(VARIANTS) if names is None else names
     for name in names:
         if name not in VARIANTS:
