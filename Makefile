@@ -68,7 +68,7 @@ build-book: $(STAMP) vendor
 # The student edition: the same book without the exercise solutions, in _build/student/html (the
 # default book in $(HTML) keeps them). scripts/student_edition.py strips the solutions from copies of
 # the sources and builds them with _config.yml plus a few overrides: the stored outputs (no
-# re-execution), no live copy and so no "run live" links. Checked by tests/test_student_edition.py.
+# re-execution), no live copy and so no "run live" links. Checked by tests/book/test_student_edition.py.
 STUDENT := _build/student
 book-student: $(STAMP) vendor
 	$(PY) scripts/student_edition.py --out $(STUDENT)
@@ -77,8 +77,8 @@ book-student: $(STAMP) vendor
 test: $(STAMP) test-unit test-oldest test-notebooks test-book
 
 test-unit: $(STAMP)
-	$(PY) -m pytest -q tests --ignore=tests/test_book_browser.py --ignore=tests/test_live_book.py \
-	    --ignore=tests/test_book_layout.py --ignore=tests/test_student_edition.py
+	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
+	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py
 
 # The oldest stack pyproject.toml's lower bounds admit (requirements/oldest.txt): Python 3.12 with the
 # numerics of the in-browser Pyodide 0.27 stack (numpy 2.0.2, scipy 1.14.1, matplotlib 3.8.4,
@@ -95,15 +95,15 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 	touch $@
 
 test-oldest: $(OLDEST_STAMP)
-	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/test_book_browser.py --ignore=tests/test_live_book.py \
-	    --ignore=tests/test_book_layout.py --ignore=tests/test_student_edition.py
+	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
+	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
-# (tests/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
+# (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
 # its reason in the cell's metadata. book/ is given explicitly; _build is never collected.
 test-notebooks: $(STAMP)
-	$(PY) -m pytest -q -p no:cacheprovider -p tests.nbval_numbers --nbval book/ \
-	    --nbval-sanitize-with tests/nbval_sanitize.cfg --nbval-cell-timeout=300 \
+	$(PY) -m pytest -q -p no:cacheprovider -p tests.book.nbval_numbers --nbval book/ \
+	    --nbval-sanitize-with tests/book/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
 test-book: build-book lite test-browser test-layout test-live test-student
@@ -111,22 +111,22 @@ test-book: build-book lite test-browser test-layout test-live test-student
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium
 	@test -f $(HTML)/lite/index.html || $(MAKE) lite
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_live_book.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py
 
 # Headless Chromium, network blocked, over every page of the built book (builds it if missing).
 test-browser: $(STAMP) chromium
 	@test -f $(HTML)/index.html || $(MAKE) build-book
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_book_browser.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_book_browser.py
 
 # Every page at 1280 px and at 400 px in headless Chromium: nothing wider than its column, figure text
-# at least as large as the body text (tests/test_book_layout.py, tests/layout_probe.py).
+# at least as large as the body text (tests/book/test_book_layout.py, tests/book/layout_probe.py).
 test-layout: $(STAMP) chromium
 	@test -f $(HTML)/index.html || $(MAKE) build-book
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_book_layout.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_book_layout.py
 
 # The student edition built from the same sources has no solution anywhere, the default build all of them.
 test-student: book-student
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_student_edition.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_student_edition.py
 
 chromium:
 	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)

@@ -28,7 +28,7 @@ from urllib.parse import urlparse
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests import live_driver as live  # noqa: E402
+from tests.book import live_driver as live  # noqa: E402
 
 
 def main(chapters: list[str], warm: bool = False) -> None:

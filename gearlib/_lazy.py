@@ -49,11 +49,14 @@ def attach(package: str, exports: Mapping[str, Sequence[str]]) -> tuple[Callable
 def deprecated_alias(new: F, old_name: str, removed_in: str = "0.3") -> F:
     """``new`` under its former name, warning (DeprecationWarning) at each call."""
 
+    message = (f"{old_name} is deprecated and will be removed in gearlib {removed_in}; use "
+               f"{new.__module__}.{new.__qualname__}")
+
     @functools.wraps(new)
     def alias(*args: Any, **kwargs: Any) -> Any:
-        warnings.warn(f"{old_name} is deprecated and will be removed in gearlib {removed_in}; use "
-                      f"{new.__module__}.{new.__qualname__}", DeprecationWarning, stacklevel=2)
+        warnings.warn(message, DeprecationWarning, stacklevel=2)
         return new(*args, **kwargs)
 
     alias.__name__ = alias.__qualname__ = old_name.rsplit(".", 1)[-1]
+    alias.__deprecated__ = message  # type: ignore[attr-defined]  # as PEP 702's @deprecated marks it
     return alias  # type: ignore[return-value]

@@ -2,8 +2,8 @@
 
 The stored outputs of ``book/*.ipynb`` must not depend on the machine that wrote them. This script
 runs each chapter afresh (nothing is written back) and compares every code cell's outputs after the
-same sanitising nbval uses (``tests/nbval_sanitize.cfg`` and numbers to 5 significant digits,
-``tests/nbval_numbers.py``). Cells tagged ``nbval-ignore-output`` are listed with their reason and
+same sanitising nbval uses (``tests/book/nbval_sanitize.cfg`` and numbers to 5 significant digits,
+``tests/book/nbval_numbers.py``). Cells tagged ``nbval-ignore-output`` are listed with their reason and
 not compared. Exit status 1 if any compared output differs. Usage::
 
     python scripts/determinism_check.py [NOTEBOOK ...]      # default: book/*.ipynb
@@ -27,7 +27,7 @@ from nbclient import NotebookClient
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.nbval_numbers import round_numbers  # noqa: E402
+from tests.book.nbval_numbers import round_numbers  # noqa: E402
 
 IGNORE = "nbval-ignore-output"
 

@@ -17,7 +17,7 @@
 
 Since the solutions never reach Sphinx, they are in none of the pages, the search index or the
 ``_sources/`` copies (the download buttons give the student notebooks). The default book
-(``_build/html``) is not touched. ``tests/test_student_edition.py`` checks the result.
+(``_build/html``) is not touched. ``tests/book/test_student_edition.py`` checks the result.
 """
 
 from __future__ import annotations

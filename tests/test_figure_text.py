@@ -1,6 +1,6 @@
 """Every text of every figure is at least the smallest font size the style allows.
 
-Part (a) of the figure text-size check (part (b), in tests/test_book_layout.py, measures each figure
+Part (a) of the figure text-size check (part (b), in tests/book/test_book_layout.py, measures each figure
 image in the built pages). Every figure the book shows is built here as the book builds it: each
 figure function with the chapter's inputs (a coarser speed grid for the order plot: its texts do not
 depend on the grid) and each widget's first figure. The figure is rendered as the page gets it
@@ -10,7 +10,7 @@ labels, legend texts, annotations, table cells, ...) is recorded with its font s
 
 The smallest size allowed is ``gearlib.figures._style.MIN_FONT_PT``; the browser check turns it into
 CSS px with the image's dpi (``FIGURE_DPI``) and rendered width. Until the style exposes both names
-the tests use the current values (tests/layout_probe.py) and ``test_style_exposes_...`` fails.
+the tests use the current values (tests/book/layout_probe.py) and ``test_style_exposes_...`` fails.
 
 Every figure is also at most ``gearlib.figures._style.FIGURE_WIDTH_IN`` wide as the page gets it (the
 PNG's width over its dpi, after the tight crop for the inline figures): then no page scales it down
@@ -42,7 +42,7 @@ from matplotlib.text import Text  # noqa: E402
 
 from gearlib import GearParameters, gear_geometry, static_mesh_load  # noqa: E402
 
-from .layout_probe import figure_text_constants  # noqa: E402
+from .book.layout_probe import figure_text_constants  # noqa: E402
 
 INLINE = {"bbox_inches": "tight"}  # what Jupyter's inline backend passes to print_figure
 WIDGET: dict = {}  # gearlib.widgets._base.show_figure: a plain savefig
@@ -391,6 +391,8 @@ def test_every_figure_function_is_measured():
         module = importlib.import_module(f"gearlib.figures.{info.name}")
         for name, obj in vars(module).items():
             if name.startswith("_") or getattr(obj, "__module__", None) != module.__name__:
+                continue
+            if hasattr(obj, "__deprecated__"):  # a former name, kept for one release
                 continue
             if inspect.isfunction(obj) and obj.__annotations__.get("return") in ("Figure", Figure):
                 public.add(f"{info.name}.{name}")

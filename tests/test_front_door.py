@@ -136,3 +136,13 @@ def test_chapters_and_the_readme_import_from_the_three_public_modules_only():
 def test_the_import_check_sees_a_submodule_import():
     assert _gearlib_imports("from gearlib.solvers.periodic import periodic_steady_state\nimport gearlib.model") == [
         "gearlib.solvers.periodic", "gearlib.model"]
+
+
+def test_a_former_figure_name_warns_and_draws_the_same():
+    from gearlib.figures import sweep
+
+    assert sweep.periodic_check_figure.__wrapped__ is gearlib.figures.convergence_check_figure
+    with pytest.raises(DeprecationWarning, match="convergence_check_figure"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            sweep.periodic_check_figure(None, None)

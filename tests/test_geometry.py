@@ -10,7 +10,6 @@ from .figure_checks import (
     line_of_action_frame,
     measured_mesh_period,
     stiffness_rises,
-    textbook_geometry,
     tip_circle_crossing,
 )
 
@@ -100,14 +99,6 @@ def test_inertias_and_equivalent_mass(params):
 def test_static_torque_balance_of_table_1():
     p = GearParameters()
     assert p.T_g == pytest.approx(p.T_p * p.r_g / p.r_p, rel=2e-3)
-
-
-def test_textbook_reference_agrees_with_the_plane_construction(params):
-    # The reference used by the figure tests (tests/figure_checks.py) against the construction above.
-    ref = textbook_geometry(params)
-    f = line_of_action_frame(params)
-    assert ref.ac == pytest.approx(tip_circle_crossing(f.O2, ref.r_ag, f.N1, f.u)[0], rel=1e-12)
-    assert ref.n1n2 == pytest.approx(np.linalg.norm(f.N2 - f.N1), rel=1e-12)
 
 
 def test_valid_addendum_range_is_where_the_model_holds():

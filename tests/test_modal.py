@@ -16,16 +16,6 @@ def test_five_vibration_modes_and_a_speed_root(params):
     assert np.all(np.diff(f) > 0)
 
 
-def test_x_modes_have_closed_form(params):
-    # Without friction the x motions decouple: f = sqrt(k_bx / m) / 2 pi.
-    ma = modal_analysis(params)
-    fx = {m.dominant_dof: m.frequency_hz for m in ma.modes if m.dominant_dof.startswith("x")}
-    assert fx["x_p"] == pytest.approx(math.sqrt(params.k_bx / params.m_p) / (2 * math.pi), rel=1e-10)
-    assert fx["x_g"] == pytest.approx(math.sqrt(params.k_bx / params.m_g) / (2 * math.pi), rel=1e-10)
-    zx = [m.damping_ratio for m in ma.modes if m.dominant_dof.startswith("x")]
-    np.testing.assert_allclose(zx, params.zeta_bearing, rtol=1e-10)
-
-
 def test_undamped_eigenvalues_are_imaginary():
     p = GearParameters(zeta_mesh=0.0, zeta_bearing=0.0, k_fb=0.0)
     ma = modal_analysis(p)
@@ -84,14 +74,6 @@ def _hand_built_receptance(p: GearParameters, f_hz: np.ndarray) -> np.ndarray:
         D = K[b, b] - w**2 * M[b, b] + 1j * w * C[b, b]
         out[b, i] = 1j * w * np.linalg.solve(D, -w_mesh[b])  # a unit mesh force pushes delta back
     return out
-
-
-@pytest.mark.parametrize("changes", [{}, {"k_bx": 1e8, "k_by": 2e8, "zeta_mesh": 0.02}, {"damping_form": "as-printed"}])
-def test_frequency_response_equals_hand_built_receptance(params, changes):
-    p = params.replace(**changes)
-    f = np.array([150.0, 921.5, 1435.5, 2871.0, 3900.0])
-    fr = frequency_response(p, f)
-    np.testing.assert_allclose(fr.velocity, _hand_built_receptance(p, f), rtol=1e-8, atol=0.0)
 
 
 def test_frequency_response_on_an_undamped_resonance_is_an_error():

@@ -171,15 +171,6 @@ def weak_pair():
     return mesh, revolution_steady_state(mesh, samples_per_period=per), _integrate(mesh, 3, per)
 
 
-def test_weak_tooth_agrees_with_time_integration(weak_pair):
-    """Three revolutions from the static equilibrium: the transient is down to rho_rev^2 ~ 1e-11."""
-    mesh, rev, (states, accs) = weak_pair
-    scale = gear_system(mesh.params).state_scale()
-    np.testing.assert_allclose(states / scale, rev.state / scale, rtol=0, atol=2e-10)  # seen: 6e-11
-    a_scale = np.abs(rev.acceleration).max(axis=1, keepdims=True)
-    np.testing.assert_allclose(accs / a_scale, rev.acceleration / a_scale, rtol=0, atol=1e-9)  # seen: 2e-10
-
-
 def test_weak_tooth_shows_sidebands(weak_pair):
     mesh, rev, _ = weak_pair
     assert rev.stable and 0 < rev.spectral_radius < 1

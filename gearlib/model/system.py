@@ -379,7 +379,7 @@ def as_system(model: Model) -> GearSystem:
 
 def as_parameters(model: Model) -> GearParameters:
     """The parameters of a model given as a system or as parameters (see :func:`as_system`)."""
-    return as_system(model).params
+    return model if isinstance(model, GearParameters) else as_system(model).params
 
 
 def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:

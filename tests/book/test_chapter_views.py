@@ -3,7 +3,7 @@
 Every view must read without Jupyter Book: no MyST markup left, every number of the prose taken from
 the chapter's stored (nbval-checked) glue outputs, every figure attached, the bookkeeping gone and the
 code still valid Python. That the numbering equals the built book's is checked against the HTML in
-tests/test_book_browser.py.
+tests/book/test_book_browser.py.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _load():

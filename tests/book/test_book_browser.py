@@ -30,7 +30,7 @@ import yaml
 from bs4 import BeautifulSoup
 from PIL import Image
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
 VIRTUAL_TIME_BUDGET_MS = 15000
 BROWSER_TIMEOUT_S = 180

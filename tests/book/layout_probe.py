@@ -1,4 +1,4 @@
-"""Measure the layout of a built page in headless Chromium: shared by tests/test_book_layout.py.
+"""Measure the layout of a built page in headless Chromium: shared by tests/book/test_book_layout.py.
 
 One Playwright browser (Debian's Chromium, no browser download) opens a page of the built book
 (``BOOK_HTML_DIR``, default ``_build/html``) at a given viewport with every request that is not a
@@ -29,7 +29,7 @@ import urllib.parse
 from functools import lru_cache
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
 
 #: Viewport widths measured: a laptop and a phone (CSS px), and the viewport height.

@@ -5,7 +5,7 @@ entry of ``IPyNbFile.sanitize_patterns`` with ``re.sub`` (pattern, replacement),
 accepts a function as the replacement, so after the file's patterns are read one more entry is added:
 every number becomes its value to :data:`SIGNIFICANT` digits in one canonical form. Then
 ``0.00035735`` and ``0.000357350004`` compare equal, while ``0.00035735`` and ``0.0003574`` do not
-(a plain cut after four decimals made both ``0.0003``). Load with ``-p tests.nbval_numbers``.
+(a plain cut after four decimals made both ``0.0003``). Load with ``-p tests.book.nbval_numbers``.
 
 Only digits the mathematics does not determine should differ between machines; a number that is
 round-off noise (a residual of 1e-16) must not be printed as such: print a bound it satisfies.

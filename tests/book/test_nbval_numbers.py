@@ -2,7 +2,7 @@
 
 import pytest
 
-from tests.nbval_numbers import canonical_number, round_numbers
+from tests.book.nbval_numbers import canonical_number, round_numbers
 
 
 @pytest.mark.parametrize(
@@ -32,7 +32,7 @@ def test_names_versions_and_text_are_untouched():
 def test_nbval_applies_the_rounding():
     from nbval.plugin import IPyNbFile
 
-    from tests import nbval_numbers
+    from tests.book import nbval_numbers
 
     class Config:
         pass

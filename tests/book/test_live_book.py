@@ -15,9 +15,9 @@ from urllib.parse import urlparse
 
 import pytest
 
-from tests import live_driver as live
+from tests.book import live_driver as live
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
 CHAPTERS = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
 #: Chapters that run the SymPy derivation in front of the reader (and so import sympy themselves).

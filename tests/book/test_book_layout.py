@@ -29,8 +29,8 @@ import os
 
 import pytest
 
-from tests import layout_probe as probe
-from tests.test_book_browser import PAGES
+from tests.book import layout_probe as probe
+from tests.book.test_book_browser import PAGES
 
 CASES = [(docname, width) for docname in PAGES for width in probe.WIDTHS]
 IDS = [f"{docname.rsplit('/', 1)[-1]}-{width}px" for docname, width in CASES]
