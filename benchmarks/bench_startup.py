@@ -46,8 +46,7 @@ STUDY = """
 import sys, time
 from concurrent.futures import ProcessPoolExecutor
 import numpy as np
-from gearlib import GearParameters
-from gearlib.studies.sweep import speed_sweep
+from gearlib import GearParameters, speed_sweep
 speeds = np.linspace(600.0, 3000.0, 64)
 p = GearParameters()
 speed_sweep(p, speeds[:2])

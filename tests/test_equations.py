@@ -173,3 +173,29 @@ def test_display_helpers_keep_every_term():
         latex_lines("N", expr, terms_per_line=0)
     with pytest.raises(ValueError, match="labels"):
         matrix_entries_latex("K", sm.K, labels[:5])
+
+
+def test_the_public_steps_compose_to_the_derivation():
+    """The chapter runs the derivation step by step; the steps must give derive_equations' model."""
+    import sympy as sp
+
+    from gearlib import (derive_equations, first_order_form, free_bodies, model_symbols, reduced_positions,
+                         second_order_form)
+
+    sm = derive_equations()
+    symbols = model_symbols()
+    bodies = free_bodies(symbols)
+    assert bodies.equations == sm.equations and bodies.mesh_force == sm.mesh_force
+    second = second_order_form(symbols, bodies.equations)
+    assert (second.M, second.C, second.K, second.f) == (sm.M, sm.C, sm.K, sm.f)
+    reduced = reduced_positions(symbols, second)
+    assert reduced.P == sm.P and reduced.K_reduced == sm.K_reduced
+    first = first_order_form(second, reduced)
+    for name in ("A_reduced", "b_reduced", "A_full", "b_full"):
+        assert (getattr(first, name) - getattr(sm, name)).applyfunc(sp.expand) == sp.zeros(*getattr(sm, name).shape)
+    # a step that is fed the wrong equations says so: with theta_p missing from the motor law's rate
+    # the nominal rotation no longer cancels
+    broken = list(bodies.equations)
+    broken[0] = sp.Eq(broken[0].lhs, broken[0].rhs + symbols.k_fb * symbols.omega_p * symbols.t)
+    with pytest.raises(RuntimeError, match="time did not cancel"):
+        second_order_form(symbols, tuple(broken))

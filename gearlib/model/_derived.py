@@ -7,7 +7,7 @@ Do not edit: ``python -m gearlib.model.codegen`` (``make derived``) rewrites thi
 # ruff: noqa
 from numpy import array
 
-DERIVATION_KEY = '4071420e3e987faaf0ffd0c11fadf22c2cb046467c20435614a6c99859922a25'
+DERIVATION_KEY = '9ae03a88267d1b81e8214af93deff2aef5cfaa6c7556a82ec2d82b7eee5a2cd6'
 SYMPY_VERSION = '1.14.0'
 PARAMETER_NAMES = ('I_p', 'I_g', 'm_p', 'm_g', 'r_bp', 'r_bg', 'k_xp', 'k_yp', 'k_xg', 'k_yg', 'c_xp', 'c_yp', 'c_xg', 'c_yg', 'T_p0', 'T_g', 'k_fb', 'omega_p', 'sigma')
 COEFFICIENT_NAMES = ('K_m', 'C_m', 'mu', 'a_p', 'a_g')

@@ -30,7 +30,9 @@ from functools import lru_cache
 from typing import Any
 
 __all__ = ["SymbolicModel", "derive_equations", "printed_equations", "DOF_NAMES", "REDUCED_POSITION_NAMES",
-           "latex_lines", "matrix_entries_latex", "dot_notation"]
+           "latex_lines", "matrix_entries_latex", "dot_notation", "model_symbols", "FreeBodies", "free_bodies",
+           "SecondOrderForm", "second_order_form", "ReducedPositions", "reduced_positions", "FirstOrderForm",
+           "first_order_form"]
 
 #: Degrees of freedom, in the order of every vector and matrix of the package.
 DOF_NAMES = ("theta_p", "theta_g", "y_p", "y_g", "x_p", "x_g")
@@ -88,27 +90,139 @@ class SymbolicModel:
     friction_power_factor: Any
 
 
+@dataclass(frozen=True)
+class FreeBodies:
+    """Step 2 of the derivation (:func:`free_bodies`).
+
+    Attributes
+    ----------
+    equations : the six equations ``sympy.Eq(m * acceleration, forces)``, in :data:`DOF_NAMES` order.
+    delta : the mesh deflection along the line of action, in the absolute coordinates.
+    mesh_force : N = K_m delta + C_m d(delta)/dt.
+    """
+
+    equations: tuple[Any, ...]
+    delta: Any
+    mesh_force: Any
+
+
+@dataclass(frozen=True)
+class SecondOrderForm:
+    """Step 3 (:func:`second_order_form`): M q'' + C q' + K q = f in the deviations q.
+
+    Attributes
+    ----------
+    M, C, K, f : the matrices and the load vector.
+    deviations : phi_p(t), phi_g(t), y_p(t), ..., x_g(t) (angles minus nominal rotation).
+    q, qd : plain symbols q0..q5 and qd0..qd5 standing for the deviations and their rates.
+    plain : deviations and their derivatives -> the plain symbols.
+    to_deviation : theta_p(t), theta_g(t) -> nominal rotation plus deviation.
+    """
+
+    M: Any
+    C: Any
+    K: Any
+    f: Any
+    deviations: tuple[Any, ...]
+    q: tuple[Any, ...]
+    qd: tuple[Any, ...]
+    plain: dict[Any, Any]
+    to_deviation: dict[Any, Any]
+
+
+@dataclass(frozen=True)
+class ReducedPositions:
+    """Step 4 (:func:`reduced_positions`): the positions without the rigid rotation.
+
+    Attributes
+    ----------
+    P : 5x6 matrix with (s, y_p, y_g, x_p, x_g) = P q.
+    K_reduced : the stiffness with K q = K_reduced P q.
+    positions : the symbols (s, q2, ..., q5) of the reduced positions.
+    """
+
+    P: Any
+    K_reduced: Any
+    positions: tuple[Any, ...]
+
+
+@dataclass(frozen=True)
+class FirstOrderForm:
+    """Step 5 (:func:`first_order_form`): z' = A z + b, for the reduced (11) and the full (12) state."""
+
+    A_reduced: Any
+    b_reduced: Any
+    A_full: Any
+    b_full: Any
+
+
+def model_symbols() -> Any:
+    """Step 1: every symbol of the derivation, by name (a namespace).
+
+    Constants (``I_p``, ``m_p``, ``r_bp``, the bearing ``k_xp`` ... ``c_yg``, ``T_p0``, ``T_g``,
+    ``k_fb``, ``omega_p``, ``sigma``), the time-varying coefficients ``K_m``, ``C_m``, ``mu``,
+    ``a_p``, ``a_g`` (plain symbols: they depend on time only), the time ``t``, and the six
+    ``coordinates`` theta_p(t) ... x_g(t). ``parameters`` and ``coefficients`` give the order in
+    which the numeric functions take them.
+    """
+    return _symbols()
+
+
+def free_bodies(symbols: Any) -> FreeBodies:
+    """Step 2: the free bodies of the two wheels -- m * acceleration = forces for each coordinate --
+    with the mesh deflection and the mesh force (the paper's Eqs. 13-18 with its errata corrected)."""
+    return FreeBodies(*_free_bodies(symbols))
+
+
+def second_order_form(symbols: Any, equations: tuple[Any, ...]) -> SecondOrderForm:
+    """Step 3: the equations in the deviations from the nominal rotation, read off as M, C, K and f
+    (time cancels exactly; a ``RuntimeError`` if it did not)."""
+    return _second_order_form(symbols, equations)
+
+
+def reduced_positions(symbols: Any, second: SecondOrderForm) -> ReducedPositions:
+    """Step 4: s = r_bp phi_p - r_bg phi_g replaces the two angles in the positions; K factors through
+    it (a ``RuntimeError`` if it did not)."""
+    return ReducedPositions(*_reduced_positions(symbols, second))
+
+
+def first_order_form(second: SecondOrderForm, reduced: ReducedPositions) -> FirstOrderForm:
+    """Step 5: the state-space matrices, z = (positions, velocities): M is diagonal, so its inverse is
+    exact."""
+    import sympy as sp
+
+    M, C, K, f, P = second.M, second.C, second.K, second.f, reduced.P
+    Minv = sp.diag(*[1 / M[i, i] for i in range(6)])  # M is diagonal (checked in the tests)
+    return FirstOrderForm(
+        A_reduced=sp.Matrix(sp.BlockMatrix([[sp.zeros(5, 5), P], [-Minv * reduced.K_reduced, -Minv * C]])),
+        b_reduced=sp.Matrix.vstack(sp.zeros(5, 1), Minv * f),
+        A_full=sp.Matrix(sp.BlockMatrix([[sp.zeros(6, 6), sp.eye(6)], [-Minv * K, -Minv * C]])),
+        b_full=sp.Matrix.vstack(sp.zeros(6, 1), Minv * f),
+    )
+
+
 @lru_cache(maxsize=1)
 def derive_equations() -> SymbolicModel:
     """Derive the equations of motion (runs once per process; takes about a second).
 
-    The steps, each a function below: the symbols (:func:`_symbols`), the free bodies of the two
-    wheels (:func:`_free_bodies`), the friction power on the nominal motion, the matrices M, C, K, f in
-    the deviations from the nominal rotation (:func:`_second_order_form`), the reduced positions
-    (:func:`_reduced_positions`) and the first-order forms with the mesh-force rows.
+    The steps, each a public function that a reader can run one at a time (the chapter "Equations
+    of motion" does): the symbols (:func:`model_symbols`), the free bodies of the two wheels
+    (:func:`free_bodies`), the matrices M, C, K, f in the deviations from the nominal rotation
+    (:func:`second_order_form`), the reduced positions (:func:`reduced_positions`), the first-order
+    forms (:func:`first_order_form`); then the mesh-force rows, the excitation of a unit mesh force
+    and the friction power on the nominal motion.
     """
     import sympy as sp
 
-    s = _symbols()
-    eqs, delta, N = _free_bodies(s)
-    second = _second_order_form(s, eqs)
-    P, K_reduced, reduced_q = _reduced_positions(s, second)
+    s = model_symbols()
+    bodies = free_bodies(s)
+    eqs, delta, N = bodies.equations, bodies.delta, bodies.mesh_force
+    second = second_order_form(s, eqs)
+    reduced = reduced_positions(s, second)
+    P, K_reduced, reduced_q = reduced.P, reduced.K_reduced, reduced.positions
     M, C, K, f = second.M, second.C, second.K, second.f
-    Minv = sp.diag(*[1 / M[i, i] for i in range(6)])  # M is diagonal (checked in the tests)
-    A_reduced = sp.Matrix(sp.BlockMatrix([[sp.zeros(5, 5), P], [-Minv * K_reduced, -Minv * C]]))
-    A_full = sp.Matrix(sp.BlockMatrix([[sp.zeros(6, 6), sp.eye(6)], [-Minv * K, -Minv * C]]))
-    b_full = sp.Matrix.vstack(sp.zeros(6, 1), Minv * f)
-    b_reduced = sp.Matrix.vstack(sp.zeros(5, 1), Minv * f)
+    first = first_order_form(second, reduced)
+    Minv = sp.diag(*[1 / M[i, i] for i in range(6)])
 
     N_plain = sp.expand(N.subs(second.to_deviation).doit().subs(second.plain))
     N_reduced = sp.expand(N_plain.subs(second.q[0], (reduced_q[0] + s.r_bg * second.q[1]) / s.r_bp))
@@ -129,10 +243,10 @@ def derive_equations() -> SymbolicModel:
         f=f,
         P=P,
         K_reduced=K_reduced,
-        A_reduced=A_reduced,
-        b_reduced=b_reduced,
-        A_full=A_full,
-        b_full=b_full,
+        A_reduced=first.A_reduced,
+        b_reduced=first.b_reduced,
+        A_full=first.A_full,
+        b_full=first.b_full,
         mesh_force_row_reduced=sp.Matrix([N_reduced]).jacobian(list(reduced_q) + list(second.qd)),
         mesh_force_row_full=sp.Matrix([N_plain]).jacobian(list(second.q) + list(second.qd)),
         excitation_reduced=sp.Matrix.vstack(sp.zeros(5, 1), Minv * unit_mesh_load),
@@ -202,10 +316,9 @@ def _friction_power_factor(s: Any, eqs: tuple[Any, ...], N: Any) -> Any:
     return factor
 
 
-def _second_order_form(s: Any, eqs: tuple[Any, ...]) -> Any:
+def _second_order_form(s: Any, eqs: tuple[Any, ...]) -> SecondOrderForm:
     """M q'' + C q' + K q = f in the deviations q from the nominal rotation (theta = omega t + phi)."""
     import sympy as sp
-    from types import SimpleNamespace
 
     theta_p, theta_g = s.coordinates[:2]
     phi_p, phi_g = sp.Function("phi_p", real=True)(s.t), sp.Function("phi_g", real=True)(s.t)
@@ -225,10 +338,10 @@ def _second_order_form(s: Any, eqs: tuple[Any, ...]) -> Any:
         raise RuntimeError("time did not cancel from the deviation equations")
     M, C, K = res.jacobian(qdd), res.jacobian(qd), res.jacobian(q)
     f = -(res - M * sp.Matrix(qdd) - C * sp.Matrix(qd) - K * sp.Matrix(q)).applyfunc(sp.expand)
-    return SimpleNamespace(M=M, C=C, K=K, f=f, q=q, qd=qd, plain=plain, to_deviation=to_dev, deviations=deviations)
+    return SecondOrderForm(M=M, C=C, K=K, f=f, deviations=deviations, q=q, qd=qd, plain=plain, to_deviation=to_dev)
 
 
-def _reduced_positions(s: Any, second: Any) -> tuple[Any, Any, tuple[Any, ...]]:
+def _reduced_positions(s: Any, second: SecondOrderForm) -> tuple[Any, Any, tuple[Any, ...]]:
     """P with (s, y_p, y_g, x_p, x_g) = P q, K_reduced with K q = K_reduced P q, and the reduced positions."""
     import sympy as sp
 
@@ -322,10 +435,12 @@ def matrix_entries_latex(name: str, matrix: Any, labels: tuple[str, ...], terms_
     return r"\begin{aligned} " + r" \\ ".join(lines) + r" \end{aligned}"
 
 
-def dot_notation(expr: Any, sm: SymbolicModel | None = None) -> Any:
+def dot_notation(expr: Any, sm: Any = None) -> Any:
     """``expr`` with the coordinates written as plain symbols and their time derivatives as dots
     (theta_p(t) -> theta_p, d/dt -> a dot, d^2/dt^2 -> two dots), the way the paper prints them.
 
+    ``sm`` is anything with the ``coordinates`` and ``t`` of the derivation (the
+    :class:`SymbolicModel`, or the namespace of :func:`model_symbols`); default the derived model.
     For display only: the result is no longer a function of t.
     """
     import sympy as sp
