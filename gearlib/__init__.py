@@ -92,6 +92,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                             "revolution_steady_states", "as_revolution_mesh"),
     ".solvers.simulation": ("TimeResponse", "SimulationError", "simulate", "static_equilibrium"),
     ".solvers.spectra": ("Spectrum", "amplitude_spectrum", "harmonic_amplitudes", "peak_amplitude"),
+    ".solvers.green": ("PeriodicGreenKernel", "periodic_green_kernel"),
     ".solvers.indicators": ("ConditionIndicators", "condition_indicators", "difference_signal",
                             "order_amplitudes", "kurtosis"),
     # the studies
@@ -107,6 +108,8 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ".studies.variants": ("VARIANTS", "VariantResult", "friction_variant_study"),
     ".studies.scorecard": ("FIGURE_VERDICTS", "figure_verdicts", "BASES", "ScoreRow", "score_rows", "verdict",
                            "scorecard", "fitted_modes"),
+    ".studies.forensics": ("FrictionLoads", "friction_loads", "FrictionBound", "friction_bound",
+                           "FrictionStability", "friction_stability", "StabilityBorder", "stability_border"),
     ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",
                                "INDICATOR_NAMES"),
 }

@@ -28,7 +28,7 @@ Equal load sharing: N_i = N / n for the n pairs in contact, so F_f = N sum(mu_i)
 T_fp = N sum(mu_i rho_p,i) / n and T_fg = N sum(mu_i rho_g,i) / n. The three load-normalised sums
 (:class:`FrictionFactors`) are what the equations of motion need. The variants of
 :class:`~gearlib.model.parameters.GearParameters` (load sharing, regularised sign, actual sliding
-velocity) change these factors here and nowhere else.
+velocity, a scale on the arms) change these factors here and nowhere else.
 """
 
 from __future__ import annotations
@@ -147,10 +147,11 @@ def friction_factors(
         share = np.zeros(in_contact.shape)
         share[0] = 1.0
     weighted = mu_i * share
+    arms = weighted * p.friction_arm_scale
     return FrictionFactors(
         mu=weighted.sum(axis=0),
-        arm_p=(weighted * rho_p).sum(axis=0),
-        arm_g=(weighted * rho_g).sum(axis=0),
+        arm_p=(arms * rho_p).sum(axis=0),
+        arm_g=(arms * rho_g).sum(axis=0),
     )
 
 

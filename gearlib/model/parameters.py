@@ -39,6 +39,9 @@ paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sl
 * ``sliding_velocity_source`` -- ``"nominal"`` (V_s from the nominal speeds: the model stays linear
   time-periodic) or ``"actual"`` (V_s from the vibrating angular velocities: truly nonlinear; only
   :func:`gearlib.solvers.simulation.simulate` handles it).
+* ``friction_arm_scale`` -- 1 for the friction torque arms of the geometry; another value scales both
+  arms, as a hypothesis of how the paper's code may have differed (arms in mm instead of m: 1000)
+  and as the second axis of the friction-stability map (:mod:`gearlib.studies.forensics`).
 """
 
 from __future__ import annotations
@@ -104,6 +107,8 @@ class GearParameters:
         Width of the tanh regularisation of sgn(V_s), m/s; 0 means the exact sign.
     sliding_velocity_source : {"nominal", "actual"}
         Angular velocities the sliding velocity is computed from.
+    friction_arm_scale : float
+        Factor on both friction torque arms (1: the geometry's), dimensionless.
     """
 
     z_p: int = 58
@@ -129,6 +134,7 @@ class GearParameters:
     friction_load_sharing: Literal["equal", "full-load", "single-pair"] = "equal"
     friction_sign_width: float = 0.0
     sliding_velocity_source: Literal["nominal", "actual"] = "nominal"
+    friction_arm_scale: float = 1.0
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -226,6 +232,7 @@ _SPECS: dict[str, dict[str, Any]] = {
     "friction_load_sharing": {"choices": ("equal", "full-load", "single-pair")},
     "friction_sign_width": {"type": float, **_positive(0.0, 100.0, closed_lo=True)},
     "sliding_velocity_source": {"choices": ("nominal", "actual")},
+    "friction_arm_scale": {"type": float, **_positive(0.0, 1.0e4, closed_lo=True)},
 }
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))

@@ -276,6 +276,24 @@ class GearSystem:
         fns = _numeric_functions()
         return self._evaluate(fns.mesh_row_reduced if reduced else fns.mesh_row_full, coefficients).ravel()
 
+    def friction_load_vectors(self) -> dict[str, NDArray[np.float64]]:
+        """The loads of friction in the reduced first-order form, per newton of mesh force and per unit
+        of each friction factor: ``{"mu": ..., "a_p": ..., "a_g": ...}``.
+
+        The friction terms of the derived equations are (mu, a_p, a_g) times N, so A with a factor set to
+        1 minus A without friction is the load vector times the mesh-force row; the vector is read off
+        from that difference (nothing typed in twice).
+        """
+        base = self.mean_coefficients()
+        A0 = self.state_matrix(base)
+        row = self.mesh_force_row(base)
+        v = row / float(row @ row)  # any state with row . v = 1
+        out = {}
+        for name in ("mu", "a_p", "a_g"):
+            unit = MeshCoefficients(**{**{f.name: getattr(base, f.name) for f in fields(MeshCoefficients)}, name: 1.0})
+            out[name] = (self.state_matrix(unit) - A0) @ v
+        return out
+
     def mesh_excitation(self) -> NDArray[np.float64]:
         """Input vector of a unit mesh force in the reduced first-order form, per N."""
         return self._evaluate(_numeric_functions().excitation_reduced, _NO_COEFFICIENTS).ravel()

@@ -1,0 +1,129 @@
+"""The friction bound, the Green kernel it rests on, and the friction-stability border."""
+
+import numpy as np
+import pytest
+
+import gearlib as gl
+
+P = gl.GearParameters()
+P0 = P.replace(mu0=0.0)
+N_NODES = 256
+
+
+def _kernel(q0, n=N_NODES):
+    """The Green kernel of a frictionless model (its friction torque sign sets the gear's load)."""
+    sys0 = gl.gear_system(q0)
+    t = np.arange(n) * sys0.mesh_period / n
+    coeffs = sys0.coefficients(t)
+    acc = sys0.state_matrices(coeffs)[:, sys0.n_positions() + gl.DOF_NAMES.index("y_p"), :]
+    return gl.periodic_green_kernel(sys0, sys0.friction_load_vectors(),
+                                    {"acceleration": acc, "N": sys0.mesh_force_rows(coeffs)}, n)
+
+
+@pytest.fixture(scope="module")
+def kernel():
+    return _kernel(P0)
+
+
+def test_the_x_force_reaches_neither_the_mesh_force_nor_y(kernel):
+    # Without friction the x equations stand alone: F_f drives x and nothing else.
+    scale = np.abs(kernel.kernels["N"]["a_p"]).max()
+    assert np.abs(kernel.kernels["N"]["mu"]).max() <= 1e-12 * scale
+    assert np.abs(kernel.kernels["acceleration"]["mu"]).max() <= 1e-12 * np.abs(kernel.kernels["acceleration"]["a_p"]).max()
+
+
+@pytest.mark.parametrize("q", [P, P.replace(mu0=0.3), P.replace(friction_torque_sign="as-printed"),
+                               P.replace(friction_load_sharing="full-load", friction_arm_scale=3.0)])
+def test_the_kernel_applied_to_the_friction_loads_is_the_change_friction_makes(q):
+    """The response of the frictionless model to u = (mu, a_p, a_g) N_1, with N_1 the solver's mesh
+    force with friction, is the solver's change of the Y acceleration (the left-point rule: O(1/n))."""
+    n = 2 * N_NODES
+    kernel = _kernel(q.replace(mu0=0.0), n)
+    ss0 = gl.periodic_steady_state(q.replace(mu0=0.0), samples_per_period=n)
+    ss1 = gl.periodic_steady_state(q, samples_per_period=n)
+    ff = gl.friction_factors(kernel.t, q)
+    loads = {"mu": ff.mu * ss1.mesh_force, "a_p": ff.arm_p * ss1.mesh_force, "a_g": ff.arm_g * ss1.mesh_force}
+    change = ss1.acceleration_of("y_p") - ss0.acceleration_of("y_p")
+    predicted = kernel.response("acceleration", loads)
+    assert np.abs(predicted - change).max() <= 0.05 * np.abs(change).max()
+    dN = kernel.response("N", loads)
+    assert np.abs(dN - (ss1.mesh_force - ss0.mesh_force)).max() <= 0.05 * np.abs(ss1.mesh_force - ss0.mesh_force).max()
+
+
+def test_the_kernel_converges_with_the_nodes():
+    """Left-point rule: halving the step halves the error against the solver's change."""
+    errors = []
+    q = P.replace(mu0=0.3)
+    for n in (64, 128, 256):
+        b = gl.friction_bound(q, [0.3], samples_per_period=n)
+        sys0 = gl.gear_system(P0)
+        t = np.arange(n) * sys0.mesh_period / n
+        coeffs = sys0.coefficients(t)
+        acc = sys0.state_matrices(coeffs)[:, sys0.n_positions() + 2, :]
+        k = gl.periodic_green_kernel(sys0, sys0.friction_load_vectors(), {"acceleration": acc}, n)
+        ss0, ss1 = (gl.periodic_steady_state(x, samples_per_period=n) for x in (P0, q))
+        ff = gl.friction_factors(t, q)
+        pred = k.response("acceleration", {"mu": ff.mu * ss1.mesh_force, "a_p": ff.arm_p * ss1.mesh_force,
+                                           "a_g": ff.arm_g * ss1.mesh_force})
+        errors.append(np.abs(pred - (ss1.acceleration_of("y_p") - ss0.acceleration_of("y_p"))).max())
+        assert b.change_actual[0] <= b.change_bound[0]
+    assert errors[1] < 0.7 * errors[0] and errors[2] < 0.7 * errors[1]
+
+
+def test_the_kernel_needs_the_frictionless_model():
+    with pytest.raises(ValueError, match="piecewise-constant.*mu0 = 0"):
+        gl.periodic_green_kernel(P, {"a_p": np.zeros(11)}, {"y": np.zeros(11)}, 16)
+    with pytest.raises(ValueError, match="n=4 is invalid"):
+        gl.periodic_green_kernel(P0, {"a_p": np.zeros(11)}, {"y": np.zeros(11)}, 4)
+
+
+@pytest.mark.parametrize("q", [P, P.replace(friction_torque_sign="as-printed"),
+                               P.replace(friction_load_sharing="full-load"), P.replace(friction_arm_scale=5.0),
+                               P.replace(damping_form="as-printed")])
+def test_the_bound_holds_against_the_solver(q):
+    b = gl.friction_bound(q, [0.02, 0.1, 0.3, 0.6], samples_per_period=128)
+    assert np.all(np.isfinite(b.change_bound))
+    assert np.all(b.change_actual <= b.change_bound)
+    assert np.all(np.diff(b.change_bound) > 0)  # more friction, a larger bound
+    assert np.all(b.peak_ratio_actual <= b.peak_ratio_bound)
+    assert np.all(b.mesh_force_change_actual <= b.mesh_force_change_bound)
+
+
+def test_no_coulomb_coefficient_doubles_the_y_peak_of_the_book_model():
+    """The claim of the forensics chapter: for every mu0 in [0, 1) the bound stays below the paper's
+    'more than two times' (computed, not assumed: the bound is what the model allows)."""
+    b = gl.friction_bound(P, np.linspace(0.05, 0.95, 7), samples_per_period=128)
+    assert np.all(b.loop_gain < 1.0)
+    assert np.all(b.peak_ratio_bound < gl.FRICTION_PEAK_FACTOR)
+    assert np.isnan(b.mu0_for_ratio(gl.FRICTION_PEAK_FACTOR))
+
+
+def test_friction_loads_cancel_in_double_contact_under_equal_sharing():
+    loads = gl.friction_loads(P)
+    g = gl.gear_geometry(P)
+    assert loads.force_single == pytest.approx(P.mu0, rel=1e-12)
+    assert loads.force_double == pytest.approx(0.0, abs=1e-15)
+    # the largest pinion arm in single contact is at the end of single contact, AC + p_b
+    assert loads.torque_p == pytest.approx(P.mu0 * (g.ac + g.base_pitch) / g.r_bp, rel=1e-3)
+    single = gl.friction_loads(P.replace(friction_load_sharing="single-pair"))
+    assert single.force_double == pytest.approx(P.mu0, rel=1e-12)
+
+
+def test_stability_depends_on_mu0_times_the_arm_scale_only():
+    s = gl.friction_stability(P, [0.1, 0.5], "friction_arm_scale", [50.0, 10.0])
+    assert s.spectral_radius[0, 0] == pytest.approx(s.spectral_radius[1, 1], rel=1e-9)
+    border = gl.stability_border(P, fractions=(0.5, 0.99))
+    rho = lambda x: float(np.abs(gl.floquet_multipliers(P.replace(friction_arm_scale=x / P.mu0))[0]))  # noqa: E731
+    assert rho(0.999 * border.product) < 1.0 <= rho(1.001 * border.product)
+    assert np.all(border.peak_ratio < gl.FRICTION_PEAK_FACTOR)
+
+
+def test_bad_input_names_the_parameter():
+    with pytest.raises(ValueError, match="mu0 must hold positive"):
+        gl.friction_bound(P, [0.0])
+    with pytest.raises(ValueError, match="name='k_bx' is invalid"):
+        gl.friction_stability(P, [0.1], "k_bx", [1e8])
+    with pytest.raises(ValueError, match="mu0=0"):
+        gl.stability_border(P0)
+    with pytest.raises(ValueError, match="dof='z'"):
+        gl.friction_bound(P, [0.1], dof="z")
