@@ -8,7 +8,7 @@ from gearlib.model.parameters import parse_assignment
 CHOICES = ("damping_form", "friction_torque_sign", "friction_load_sharing", "sliding_velocity_source")
 NUMERIC = [n for n in PARAMETER_NAMES if n not in CHOICES]
 # Fields that accept zero (closed lower bound).
-ZERO_OK = {"k_fb", "zeta_mesh", "zeta_bearing", "mu0", "friction_sign_width"}
+ZERO_OK = {"k_fb", "zeta_mesh", "zeta_bearing", "mu0", "friction_sign_width", "friction_arm_scale"}
 
 
 def test_defaults_are_table_1():
