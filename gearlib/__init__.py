@@ -67,7 +67,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                         "valid_addendum_range"),
     ".model.mesh": ("MeshSegment", "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping",
                     "mean_mesh_stiffness", "static_mesh_load", "mesh_damping_coefficient", "mesh_segments",
-                    "switching_times", "period_average", "pitch_point_times"),
+                    "switching_times", "period_average", "pitch_point_times", "zero_sliding_arm"),
     ".model.tooth_stiffness": ("ToothProperties", "Crack", "ToothGeometry", "PairToothGeometry", "ToothCompliances",
                                "tooth_geometry", "max_crack_depth", "pair_stiffnesses", "cracked_pairs",
                                "tooth_compliances", "pair_stiffness", "pe_mesh_stiffness"),
@@ -110,6 +110,9 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                            "scorecard", "fitted_modes"),
     ".studies.forensics": ("FrictionLoads", "friction_loads", "FrictionBound", "friction_bound",
                            "FrictionStability", "friction_stability", "StabilityBorder", "stability_border"),
+    ".studies.reconstruction": ("Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "Reconstruction",
+                                "reconstruct", "reconstruction_search", "fingerprint", "response_summary",
+                                "BEST_RECONSTRUCTION"),
     ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",
                                "INDICATOR_NAMES"),
 }

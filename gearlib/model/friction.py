@@ -82,6 +82,8 @@ def sliding_velocity(
     """
     g = gear_geometry(p)
     w_p, w_g = (g.omega_p, g.omega_g) if angular_velocities is None else angular_velocities
+    if p.sliding_pinion_speed_scale != 1.0:  # a hypothesis of how the paper may have computed V_s
+        w_p = p.sliding_pinion_speed_scale * np.asarray(w_p)
     rho_p, rho_g = friction_arms(t, p)
     _, in_contact = contact_positions(t, p)
     return np.where(in_contact, rho_p * np.asarray(w_p) - rho_g * np.asarray(w_g), np.nan)

@@ -35,6 +35,7 @@ __all__ = [
     "switching_times",
     "period_average",
     "pitch_point_times",
+    "zero_sliding_arm",
 ]
 
 #: Number of tooth pairs tracked: pair 0 entered last, pair 1 one base pitch ahead of it.
@@ -76,8 +77,10 @@ def pairs_in_contact(t: ArrayLike, p: GearParameters) -> NDArray[np.int_]:
 
 
 def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
-    """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2)."""
-    return pairs_in_contact(t, p) * p.k_pair
+    """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2); n(t)^2 k_pair
+    for ``mesh_force_form="per-pair-sum"`` (every pair carrying K_m delta: Eq. 8 read literally)."""
+    n = pairs_in_contact(t, p)
+    return (n * n if p.mesh_force_form == "per-pair-sum" else n) * p.k_pair
 
 
 def static_mesh_load(p: GearParameters) -> float:
@@ -87,8 +90,10 @@ def static_mesh_load(p: GearParameters) -> float:
 
 
 def mean_mesh_stiffness(p: GearParameters) -> float:
-    """Time average of K_m over a mesh period, eps k_pair, N/m (the linear model's stiffness)."""
-    return gear_geometry(p).contact_ratio * p.k_pair
+    """Time average of K_m over a mesh period, eps k_pair, N/m (the linear model's stiffness);
+    (3 eps - 2) k_pair for ``mesh_force_form="per-pair-sum"`` (k_pair for 2 - eps, 4 k_pair for eps - 1)."""
+    eps = gear_geometry(p).contact_ratio
+    return (3.0 * eps - 2.0 if p.mesh_force_form == "per-pair-sum" else eps) * p.k_pair
 
 
 def mesh_damping_coefficient(k_mesh: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
@@ -108,13 +113,22 @@ def mesh_damping(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     return mesh_damping_coefficient(mesh_stiffness(t, p), p)
 
 
+def zero_sliding_arm(p: GearParameters) -> float:
+    """The pinion arm where the sliding velocity vanishes and friction changes sign, m: the pitch point
+    r_p sin(alpha); elsewhere if ``sliding_pinion_speed_scale`` is not 1 (kappa rho omega_p = rho_g omega_g)."""
+    g = gear_geometry(p)
+    kappa = p.sliding_pinion_speed_scale
+    return g.pitch_arm_p if kappa == 1.0 else g.n1n2 * g.omega_g / (kappa * g.omega_p + g.omega_g)
+
+
 def _pitch_phases(p: GearParameters) -> list[float]:
-    """Phases u in [0, p_b) at which a pair in contact passes the pitch point (rho_p = r_p sin alpha)."""
+    """Phases u in [0, p_b) at which a pair in contact passes the zero of its sliding velocity (the
+    pitch point, rho_p = r_p sin alpha, unless :func:`zero_sliding_arm` moves it)."""
     g = gear_geometry(p)
     double_end = g.path_length - g.base_pitch  # (eps - 1) p_b: pair 1 leaves at B
     phases = []
     for i in range(N_PAIRS):
-        u_pitch = g.pitch_arm_p - g.ac - i * g.base_pitch
+        u_pitch = zero_sliding_arm(p) - g.ac - i * g.base_pitch
         if 0.0 <= u_pitch < g.base_pitch and (i == 0 or u_pitch <= double_end):
             phases.append(u_pitch)
     return phases

@@ -39,6 +39,13 @@ paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sl
 * ``sliding_velocity_source`` -- ``"nominal"`` (V_s from the nominal speeds: the model stays linear
   time-periodic) or ``"actual"`` (V_s from the vibrating angular velocities: truly nonlinear; only
   :func:`gearlib.solvers.simulation.simulate` handles it).
+* ``mesh_force_form`` -- ``"shared"``: one mesh force N = K_m delta + C_m d(delta)/dt for all pairs
+  together (the tooth pairs share it). ``"per-pair-sum"``: Eq. (8) read literally -- every pair in
+  contact carries N_i = K_m delta + C_m d(delta)/dt with the *mesh* stiffness K_m, and the equations
+  get their sum: the stiffness is n^2 k_pair (4 k_pair in double contact) and the damping follows it.
+* ``sliding_pinion_speed_scale`` -- 1 for V_s = rho_p omega_p - rho_g omega_g; another value multiplies
+  omega_p in V_s only (60 / (2 pi) if the pinion's speed were used in rpm): friction then switches
+  sign where that V_s vanishes, off the pitch point, or never.
 * ``friction_arm_scale`` -- 1 for the friction torque arms of the geometry; another value scales both
   arms, as a hypothesis of how the paper's code may have differed (arms in mm instead of m: 1000)
   and as the second axis of the friction-stability map (:mod:`gearlib.studies.forensics`).
@@ -109,6 +116,10 @@ class GearParameters:
         Angular velocities the sliding velocity is computed from.
     friction_arm_scale : float
         Factor on both friction torque arms (1: the geometry's), dimensionless.
+    mesh_force_form : {"shared", "per-pair-sum"}
+        How the tooth pairs' forces enter (see module docstring).
+    sliding_pinion_speed_scale : float
+        Factor on omega_p in the sliding velocity (1: the kinematics), dimensionless.
     """
 
     z_p: int = 58
@@ -135,6 +146,8 @@ class GearParameters:
     friction_sign_width: float = 0.0
     sliding_velocity_source: Literal["nominal", "actual"] = "nominal"
     friction_arm_scale: float = 1.0
+    mesh_force_form: Literal["shared", "per-pair-sum"] = "shared"
+    sliding_pinion_speed_scale: float = 1.0
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -233,6 +246,8 @@ _SPECS: dict[str, dict[str, Any]] = {
     "friction_sign_width": {"type": float, **_positive(0.0, 100.0, closed_lo=True)},
     "sliding_velocity_source": {"choices": ("nominal", "actual")},
     "friction_arm_scale": {"type": float, **_positive(0.0, 1.0e4, closed_lo=True)},
+    "mesh_force_form": {"choices": ("shared", "per-pair-sum")},
+    "sliding_pinion_speed_scale": {"type": float, **_positive(0.0, 1.0e3)},
 }
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))

@@ -122,7 +122,8 @@ def _bearing_fit(p: GearParameters) -> tuple[float, float, tuple[int, int]]:
 #: Fields the fit cannot see: the bearing stiffness it solves for, and friction, which the mean
 #: (modal) system leaves out by definition (:meth:`gearlib.model.system.GearSystem.mean_coefficients`).
 _NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load_sharing",
-                   "friction_sign_width", "sliding_velocity_source", "friction_arm_scale")
+                   "friction_sign_width", "sliding_velocity_source", "friction_arm_scale",
+                   "sliding_pinion_speed_scale")
 
 
 def fitted_modes(p: GearParameters) -> tuple[int, ...]:
