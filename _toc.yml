@@ -15,4 +15,5 @@ chapters:
   - file: book/cracked_tooth
   - file: book/scorecard
   - file: book/gaps
+  - file: book/forensics
   - file: book/bibliography

@@ -110,7 +110,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                            "scorecard", "fitted_modes"),
     ".studies.forensics": ("FrictionLoads", "friction_loads", "FrictionBound", "friction_bound",
                            "FrictionStability", "friction_stability", "StabilityBorder", "stability_border"),
-    ".studies.reconstruction": ("Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "Reconstruction",
+    ".studies.reconstruction": ("Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "MATCH_FACTOR", "Reconstruction",
                                 "reconstruct", "reconstruction_search", "fingerprint", "response_summary",
                                 "BEST_RECONSTRUCTION"),
     ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",

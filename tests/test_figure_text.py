@@ -125,7 +125,9 @@ def cracked() -> SimpleNamespace:
 
 def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
     """name -> (build the figure as its chapter does, the figure functions it exercises)."""
+    from gearlib import friction_bound, friction_stability, stability_border
     from gearlib.figures import cracked_tooth as ct
+    from gearlib.figures import forensics as fo
     from gearlib.figures import friction as fr
     from gearlib.figures import geometry, model, modes, response, scorecard, stiffness
     from gearlib.figures import sweep as sw
@@ -204,6 +206,14 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
                                            ["cracked_tooth.sideband_figure"]),
         "cracked_tooth: crack_indicator_figure": (lambda: ct.crack_indicator_figure(cracked().sweep),
                                                   ["cracked_tooth.crack_indicator_figure"]),
+        "forensics: friction_bound_figure": (
+            lambda: fo.friction_bound_figure(friction_bound(p, np.geomspace(0.01, 0.9, 9), samples_per_period=128)),
+            ["forensics.friction_bound_figure"]),
+        "forensics: friction_stability_figure": (
+            lambda: fo.friction_stability_figure(
+                friction_stability(p, np.linspace(0.02, 0.9, 6), "friction_arm_scale", np.geomspace(1, 500, 6)),
+                stability_border(p, fractions=(0.5, 0.9))),
+            ["forensics.friction_stability_figure"]),
     }
 
 

@@ -145,14 +145,15 @@ def friction_bound(model: Model, mu0: ArrayLike | None = None, *, dof: str = "y_
                    samples_per_period: int = 512) -> FrictionBound:
     """Bound how much Coulomb friction can change a DOF's acceleration, from the frictionless model.
 
-    ``mu0`` defaults to 0.01-0.9 (25 values, log-spaced); the friction factors at each mu0 are those of
+    ``mu0`` defaults to 0.01-0.9 (24 values, log-spaced) and the model's own mu0; the friction factors at each mu0 are those of
     the model's friction settings (load sharing, arm scale, signs). The exact steady states with
     friction are computed beside the bound, so that a figure can draw both and a test can hold one
     against the other.
     """
     p = as_parameters(model)
     dof_index(dof)
-    mus = np.geomspace(0.01, 0.9, 25) if mu0 is None else np.asarray(mu0, dtype=float).ravel()
+    mus = np.unique(np.append(np.geomspace(0.01, 0.9, 24), [p.mu0] if p.mu0 > 0 else [])) if mu0 is None \
+        else np.asarray(mu0, dtype=float).ravel()
     if mus.size < 1 or not np.all(np.isfinite(mus)) or np.any(mus <= 0):
         raise ValueError("mu0 must hold positive, finite friction coefficients")
     p0 = p.replace(mu0=0.0)

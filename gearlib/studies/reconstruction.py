@@ -38,8 +38,12 @@ from ..solvers.spectra import harmonic_amplitudes
 from .comparison import FrictionComparison, friction_comparison
 from .parallel import map_points
 
-__all__ = ["Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "Reconstruction", "reconstruct",
+__all__ = ["Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "MATCH_FACTOR", "Reconstruction", "reconstruct",
            "reconstruction_search", "fingerprint", "response_summary", "BEST_RECONSTRUCTION"]
+
+#: A fingerprint number counts as matched within this factor of the paper's (the Y peak ratio, a lower
+#: bound, only when it reaches it).
+MATCH_FACTOR = 1.5
 
 #: The winner of :func:`reconstruction_search` on the defaults (a fact the tests check by running the
 #: search, so that the scorecard can show it without searching again).
@@ -235,6 +239,13 @@ class Reconstruction:
     errors: dict[str, float]
     control: float
     note: str = ""
+
+    @property
+    def matched(self) -> tuple[str, ...]:
+        """The fingerprint numbers within :data:`MATCH_FACTOR` of the paper's (the Y peak ratio: at
+        least the paper's lower bound)."""
+        return tuple(k for k, e in self.errors.items()
+                     if (e == 0.0 if k == _LOWER_BOUND else e <= math.log10(MATCH_FACTOR)))
 
     @property
     def friction_score(self) -> float:
