@@ -79,7 +79,8 @@ def test_the_kernel_needs_the_frictionless_model():
 
 @pytest.mark.parametrize("q", [P, P.replace(friction_torque_sign="as-printed"),
                                P.replace(friction_load_sharing="full-load"), P.replace(friction_arm_scale=5.0),
-                               P.replace(damping_form="as-printed")])
+                               P.replace(damping_form="as-printed"),
+                               P.replace(k_bx=0.1 * P.k_bx, k_by=0.1 * P.k_by, zeta_mesh=0.02)])
 def test_the_bound_holds_against_the_solver(q):
     b = gl.friction_bound(q, [0.02, 0.1, 0.3, 0.6], samples_per_period=128)
     assert np.all(np.isfinite(b.change_bound))
@@ -127,3 +128,15 @@ def test_bad_input_names_the_parameter():
         gl.stability_border(P0)
     with pytest.raises(ValueError, match="dof='z'"):
         gl.friction_bound(P, [0.1], dof="z")
+
+
+def test_no_choice_of_the_omitted_inputs_lets_friction_double_y():
+    b = gl.bound_over_inputs(P, [0.1, 1.0, 30.0], [0.02, 0.2], samples_per_period=128)
+    assert b.peak_ratio_bound.shape == (3, 2)
+    assert np.all(np.isfinite(b.peak_ratio_bound)) and b.largest < gl.FRICTION_PEAK_FACTOR
+    # each grid point is the bound of its own parameters
+    q = P.replace(k_bx=30.0 * P.k_bx, k_by=30.0 * P.k_by, zeta_mesh=0.02)
+    assert b.peak_ratio_bound[2, 0] == pytest.approx(gl.friction_bound(q, [P.mu0], samples_per_period=128)
+                                                     .peak_ratio_bound[0], rel=1e-12)
+    with pytest.raises(ValueError, match="bearing_scale"):
+        gl.bound_over_inputs(P, [0.0], [0.1])

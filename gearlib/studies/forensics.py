@@ -45,7 +45,7 @@ from ..solvers.response import dof_index
 from .parallel import map_points
 
 __all__ = ["FrictionLoads", "friction_loads", "FrictionBound", "friction_bound", "FrictionStability",
-           "friction_stability", "StabilityBorder", "stability_border"]
+           "friction_stability", "StabilityBorder", "stability_border", "BoundOverInputs", "bound_over_inputs"]
 
 
 @dataclass(frozen=True)
@@ -296,3 +296,53 @@ def stability_border(model: Model, *, fractions: ArrayLike = (0.1, 0.3, 0.5, 0.7
         raise ValueError("fractions must lie in (0, 1): the steady state exists only below the border")
     ratios = np.array([periodic_steady_state(_scaled(p, float(x))).peak_of(dof) / base for x in products])
     return StabilityBorder(p, hi, products, ratios, dof)
+
+
+@dataclass(frozen=True)
+class BoundOverInputs:
+    """The friction bound at one mu0 over the inputs the paper omits: the bearing stiffness (both
+    directions scaled together) and the mesh damping ratio.
+
+    Attributes
+    ----------
+    params : base parameters.
+    bearing_scale : factors on (k_bx, k_by), shape (n_k,).
+    zeta_mesh : mesh damping ratios, shape (n_z,).
+    peak_ratio_bound : the bound on the Y peak ratio, shape (n_k, n_z); NaN where the model without
+        friction has no stable steady state, inf where the loop gain reaches 1.
+    """
+
+    params: GearParameters
+    bearing_scale: NDArray[np.float64]
+    zeta_mesh: NDArray[np.float64]
+    peak_ratio_bound: NDArray[np.float64]
+
+    @property
+    def largest(self) -> float:
+        """The largest finite bound over the grid."""
+        finite = self.peak_ratio_bound[np.isfinite(self.peak_ratio_bound)]
+        return float(finite.max()) if finite.size else math.nan
+
+
+def _bound_at(q: GearParameters, samples_per_period: int) -> float:
+    try:
+        return float(friction_bound(q, [q.mu0], samples_per_period=samples_per_period).peak_ratio_bound[0])
+    except ParametricInstabilityError:
+        return math.nan
+
+
+def bound_over_inputs(model: Model, bearing_scale: ArrayLike, zeta_mesh: ArrayLike, *,
+                      samples_per_period: int = 256, executor: Executor | None = None) -> BoundOverInputs:
+    """:func:`friction_bound` at the model's mu0 for every bearing-stiffness factor and mesh damping
+    ratio: can any choice of the inputs the paper omits let friction double the response?
+    ``executor``: see :mod:`gearlib.studies.parallel`."""
+    p = as_parameters(model)
+    if p.mu0 <= 0.0:
+        raise ValueError("mu0=0: there is no friction to bound; valid range (0, 1)")
+    ks = np.asarray(bearing_scale, dtype=float).ravel()
+    zs = np.asarray(zeta_mesh, dtype=float).ravel()
+    if ks.size < 1 or zs.size < 1 or np.any(~np.isfinite(ks)) or np.any(ks <= 0):
+        raise ValueError("bearing_scale must hold positive, finite factors and zeta_mesh at least one ratio")
+    points = [p.replace(k_bx=p.k_bx * k, k_by=p.k_by * k, zeta_mesh=float(z)) for k in ks for z in zs]
+    ratios = map_points(_bound_at, points, [samples_per_period] * len(points), executor=executor)
+    return BoundOverInputs(p, ks, zs, np.array(ratios, dtype=float).reshape(ks.size, zs.size))
