@@ -53,7 +53,7 @@ def ours():
 
 
 def _assert_printed(printed: float, value: float) -> None:
-    """A number printed to about four significant digits (scorecard's _number) stands for ``value``."""
+    """A number printed to about four significant digits (gearlib.figures._tables.number_cell) stands for ``value``."""
     if value == 0.0:
         assert printed == 0.0
     elif abs(value) >= 1e6 or abs(value) < 1e-3:

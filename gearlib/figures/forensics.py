@@ -18,7 +18,7 @@ from ..studies.forensics import FrictionBound, FrictionStability, StabilityBorde
 from ..studies.reconstruction import FINGERPRINT, Reconstruction
 from ..studies.scorecard import ScoreRow
 from ._style import COLORS, FIGURE_WIDTH_IN, OKABE_ITO, figure_legend, log_axis, new_figure, styled
-from .scorecard import _cell, _number
+from ._tables import number_cell, text_cell
 
 __all__ = ["friction_bound_figure", "friction_stability_figure", "reconstruction_table", "fingerprint_table",
            "reconstruction_scorecard_table"]
@@ -95,8 +95,8 @@ def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = 
     for k, r in enumerate(results[:limit], start=1):
         ratio = r.values["Y peak, with / without"]
         control = "--" if not math.isfinite(r.control) else f"{r.control:.2f}"
-        method = r.method if r.stable else f"unstable ({_cell(r.note)})"
-        lines.append(f"| {k} | {_cell(r.hypothesis.name)} | {method} | {_score(r.score)} | {_score(r.friction_score)} | "
+        method = r.method if r.stable else f"unstable ({text_cell(r.note)})"
+        lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | {method} | {_score(r.score)} | {_score(r.friction_score)} | "
                      f"{_score(r.frictionless_score)} | {_score(ratio)} | {control} |")
     return "\n".join(lines)
 
@@ -106,7 +106,7 @@ def fingerprint_table(results: Sequence[Reconstruction]) -> str:
     each number marked ✓ when it matches (:attr:`~gearlib.studies.reconstruction.Reconstruction.matched`)."""
     if not results or not all(isinstance(r, Reconstruction) and r.stable for r in results):
         raise ValueError("results must be stable reconstructions (gearlib.reconstruct)")
-    lines = ["| number | paper | " + " | ".join(_cell(r.hypothesis.name) for r in results) + " |",
+    lines = ["| number | paper | " + " | ".join(text_cell(r.hypothesis.name) for r in results) + " |",
              "| --- | ---: | " + " | ".join("---:" for _ in results) + " |"]
     for key, paper in FINGERPRINT.items():
         cells = []
@@ -114,7 +114,7 @@ def fingerprint_table(results: Sequence[Reconstruction]) -> str:
             mark = " ✓" if key in r.matched else ""
             cells.append(f"{r.values[key]:.3g}{mark}")
         shown = f"> {paper:.3g}" if key == "Y peak, with / without" else f"{paper:.3g}"
-        lines.append(f"| {_cell(key)} | {shown} | " + " | ".join(cells) + " |")
+        lines.append(f"| {text_cell(key)} | {shown} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -124,11 +124,11 @@ def reconstruction_scorecard_table(ours: Sequence[ScoreRow], reconstruction: Seq
     theirs = {r.key: r for r in reconstruction}
     if not ours or any(r.key not in theirs for r in ours):
         raise ValueError("ours and reconstruction must be score rows of the same quantities (gearlib.score_rows)")
-    lines = [f"| quantity | paper | ours | verdict | {_cell(name)} | verdict |",
+    lines = [f"| quantity | paper | ours | verdict | {text_cell(name)} | verdict |",
              "| --- | ---: | ---: | --- | ---: | --- |"]
     for r in ours:
         t = theirs[r.key]
-        lines.append(f"| {_cell(r.quantity)} | {_number(r.paper)} | {_number(r.ours)} | **{r.verdict}** | "
-                     f"{_number(t.ours)} | **{t.verdict}** |")
+        lines.append(f"| {text_cell(r.quantity)} | {number_cell(r.paper)} | {number_cell(r.ours)} | **{r.verdict}** | "
+                     f"{number_cell(t.ours)} | **{t.verdict}** |")
     return "\n".join(lines)
 

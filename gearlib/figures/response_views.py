@@ -25,7 +25,7 @@ from matplotlib.lines import Line2D
 
 from ..solvers.periodic import SteadyState
 from ._style import CASE_STYLES, COLORS, FIGURE_WIDTH_IN, fixed_margin_figure, styled
-from .response import (
+from ._response_parts import (
     _PLAIN,
     MS,
     Result,

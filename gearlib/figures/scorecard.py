@@ -31,6 +31,7 @@ from ..solvers.periodic import SteadyState
 from ..paper import PAPER
 from ..studies.scorecard import BASES, ScoreRow
 from ..studies.comparison import DampingStudy
+from ._tables import number_cell, text_cell
 from ._style import (
     CASE_STYLES,
     COLORS,
@@ -69,22 +70,6 @@ _CHAPTER_TITLES = {
 
 
 # --- tables --------------------------------------------------------------------------------------
-def _number(x: float | None) -> str:
-    """A compact, rounded number for a table cell (4 significant digits, no exponent below 1e6)."""
-    if x is None:
-        return "--"
-    if x == 0.0:
-        return "0"
-    if abs(x) >= 1e6 or abs(x) < 1e-3:
-        return f"{x:.3g}"
-    digits = max(0, 3 - int(math.floor(math.log10(abs(x)))))
-    return f"{x:.{min(digits, 4)}f}"
-
-
-def _cell(text: str) -> str:
-    return str(text).replace("|", "\\|").replace("\n", " ")
-
-
 def _check_rows(rows: Sequence[ScoreRow]) -> list[ScoreRow]:
     rows = list(rows)
     if not rows or not all(isinstance(r, ScoreRow) for r in rows):
@@ -112,8 +97,8 @@ def scorecard_table(rows: Sequence[ScoreRow], basis: str | None = None) -> str:
     ]
     for r in rows:
         ratio = "--" if r.ratio is None else f"{r.ratio:.3f}"
-        lines.append(f"| {_cell(r.quantity)} | {_number(r.paper)} | {_number(r.ours)} | {ratio} | "
-                     f"**{r.verdict}** | {_cell(r.reason)} |")
+        lines.append(f"| {text_cell(r.quantity)} | {number_cell(r.paper)} | {number_cell(r.ours)} | {ratio} | "
+                     f"**{r.verdict}** | {text_cell(r.reason)} |")
     return "\n".join(lines)
 
 
@@ -133,8 +118,8 @@ def figure_table(figures: Sequence[dict[str, Any]], *, links: bool = True) -> st
     for f in figures:
         title = _CHAPTER_TITLES.get(f["chapter"], f["chapter"])
         chapter = f"{{doc}}`{title} <{f['chapter']}>`" if links else title
-        lines.append(f"| Fig. {_cell(f['figure'])} | {_cell(f['paper_says'])} | {chapter} | **{_cell(f['shape'])}** | "
-                     f"{_cell(f['reason'])} |")
+        lines.append(f"| Fig. {text_cell(f['figure'])} | {text_cell(f['paper_says'])} | {chapter} | **{text_cell(f['shape'])}** | "
+                     f"{text_cell(f['reason'])} |")
     return "\n".join(lines)
 
 
@@ -158,7 +143,7 @@ def variant_table(results: Sequence[Any]) -> str:
     ]
     for r in results:
         lines.append(
-            f"| {_cell(r.name)} | {_cell(r.method)} | {r.without['y_peak']:.0f} → {r.with_['y_peak']:.0f} | "
+            f"| {text_cell(r.name)} | {text_cell(r.method)} | {r.without['y_peak']:.0f} → {r.with_['y_peak']:.0f} | "
             f"{r.y_peak_ratio:.3f} | {r.without['y'][2]:.0f} → {r.with_['y'][2]:.0f} | {r.with_['x'][0]:.1f} | "
             f"{'yes' if r.reproduces_pattern else 'no'} |"
         )
