@@ -48,10 +48,10 @@ def main(argv: list[str] | None = None) -> None:
         "friction_comparison (the unit)": lambda: gl.friction_comparison(p),
         "friction_bound, 25 mu0, 512 points": lambda: gl.friction_bound(p),
         "friction_stability 12 x 12 + stability_border": lambda: (
-            gl.friction_stability(p, np.linspace(0.02, 0.9, 12), "friction_arm_scale", np.geomspace(1, 500, 12)),
+            gl.friction_stability(p, np.linspace(0.02, 0.9, 12), np.geomspace(1, 500, 12)),
             gl.stability_border(p)),
-        "friction_stability over speed, 6 x 12": lambda: gl.friction_stability(
-            p, np.linspace(0.02, 0.9, 6), "n_p_rpm", np.linspace(300, 6000, 12)),
+        "stability_map over speed, 6 mu0 x 12 speeds": lambda: gl.stability_map(
+            p, np.linspace(300, 6000, 12), "mu0", np.linspace(0.02, 0.9, 6)),
         "reconstruction_search (17 hypotheses and pairs)": lambda: gl.reconstruction_search(p),
     }
     gl.friction_comparison(p)  # imports and the generated model, outside the timings

@@ -211,7 +211,7 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
             ["forensics.friction_bound_figure"]),
         "forensics: friction_stability_figure": (
             lambda: fo.friction_stability_figure(
-                friction_stability(p, np.linspace(0.02, 0.9, 6), "friction_arm_scale", np.geomspace(1, 500, 6)),
+                friction_stability(p, np.linspace(0.02, 0.9, 6), np.geomspace(1, 500, 6)),
                 stability_border(p, fractions=(0.5, 0.9))),
             ["forensics.friction_stability_figure"]),
     }

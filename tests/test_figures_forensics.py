@@ -29,7 +29,7 @@ def test_the_bound_figure_draws_the_bound_and_the_exact_ratio(bound):
 
 
 def test_the_stability_figure_draws_the_border_and_the_approach():
-    s = gl.friction_stability(P, np.linspace(0.02, 0.9, 5), "friction_arm_scale", np.geomspace(1, 500, 5))
+    s = gl.friction_stability(P, np.linspace(0.02, 0.9, 5), np.geomspace(1, 500, 5))
     b = gl.stability_border(P, fractions=(0.5, 0.9))
     fig = gf.friction_stability_figure(s, b)
     top, bottom = fig.axes[:2]
@@ -39,8 +39,8 @@ def test_the_stability_figure_draws_the_border_and_the_approach():
     approach = bottom.get_lines()[0]
     np.testing.assert_allclose(approach.get_xdata(), b.products / b.product)
     np.testing.assert_allclose(approach.get_ydata(), b.peak_ratio)
-    with pytest.raises(ValueError, match="friction_arm_scale"):
-        gf.friction_stability_figure(gl.friction_stability(P, [0.1], "n_p_rpm", [1485.0]), b)
+    with pytest.raises(ValueError, match="FrictionStability"):
+        gf.friction_stability_figure(gl.stability_map(P, [1485.0], "mu0", [0.1]), b)  # type: ignore[arg-type]
 
 
 def test_the_tables_quote_the_results():

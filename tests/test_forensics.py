@@ -111,7 +111,7 @@ def test_friction_loads_cancel_in_double_contact_under_equal_sharing():
 
 
 def test_stability_depends_on_mu0_times_the_arm_scale_only():
-    s = gl.friction_stability(P, [0.1, 0.5], "friction_arm_scale", [50.0, 10.0])
+    s = gl.friction_stability(P, [0.1, 0.5], [50.0, 10.0])
     assert s.spectral_radius[0, 0] == pytest.approx(s.spectral_radius[1, 1], rel=1e-9)
     border = gl.stability_border(P, fractions=(0.5, 0.99))
     rho = lambda x: float(np.abs(gl.floquet_multipliers(P.replace(friction_arm_scale=x / P.mu0))[0]))  # noqa: E731
@@ -122,8 +122,10 @@ def test_stability_depends_on_mu0_times_the_arm_scale_only():
 def test_bad_input_names_the_parameter():
     with pytest.raises(ValueError, match="mu0 must hold positive"):
         gl.friction_bound(P, [0.0])
-    with pytest.raises(ValueError, match="name='k_bx' is invalid"):
-        gl.friction_stability(P, [0.1], "k_bx", [1e8])
+    with pytest.raises(ValueError, match="arm_scale must"):
+        gl.friction_stability(P, [0.1], [])
+    with pytest.raises(ValueError, match="friction_arm_scale=-1.0"):
+        gl.friction_stability(P, [0.1], [-1.0])
     with pytest.raises(ValueError, match="mu0=0"):
         gl.stability_border(P0)
     with pytest.raises(ValueError, match="dof='z'"):

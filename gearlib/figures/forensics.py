@@ -52,16 +52,16 @@ def friction_stability_figure(stability: FrictionStability, border: StabilityBor
                               fig: Figure | None = None) -> Figure:
     """Top: the largest Floquet multiplier over mu0 and the arm scale (unstable shaded), with the border
     mu0 x scale = const. Bottom: the Y peak ratio on the way to the border."""
-    if not isinstance(stability, FrictionStability) or stability.name != "friction_arm_scale":
-        raise ValueError("stability must be a FrictionStability over friction_arm_scale (gearlib.friction_stability)")
+    if not isinstance(stability, FrictionStability):
+        raise ValueError("stability must be a FrictionStability (gearlib.friction_stability)")
     if not isinstance(border, StabilityBorder):
         raise ValueError("border must be a StabilityBorder (gearlib.stability_border)")
     fig, (top, bottom) = new_figure(2, 1, figsize=(FIGURE_WIDTH_IN, 7.0), fig=fig)
-    X, Y = np.meshgrid(stability.values, stability.mu0)
+    X, Y = np.meshgrid(stability.arm_scale, stability.mu0)
     levels = [0.0, 1.0, np.inf]
     top.contourf(X, Y, stability.spectral_radius, levels=levels, colors=["white", COLORS["with"]], alpha=0.35)
     top.contour(X, Y, stability.spectral_radius, levels=[1.0], colors=[COLORS["with"]], linewidths=1.6)
-    s = np.geomspace(stability.values.min(), stability.values.max(), 200)
+    s = np.geomspace(stability.arm_scale.min(), stability.arm_scale.max(), 200)
     top.plot(s, border.product / s, color=OKABE_ITO["black"], lw=1.2, ls="--",
              label=rf"$\mu_0 \times$ scale = {border.product:.2f}")
     top.set_ylim(stability.mu0.min(), stability.mu0.max())

@@ -22,8 +22,9 @@ instant. Everything in it comes from the frictionless model and the friction fac
 is proportional to mu0: the bound grows linearly with mu0 at first and fails only where L reaches 1.
 
 :func:`friction_stability` maps where the steady state with friction stops existing (a Floquet
-multiplier leaves the unit circle) over mu0 and the speed, and over mu0 and a scale on the friction
-arms (:attr:`~gearlib.model.parameters.GearParameters.friction_arm_scale`).
+multiplier leaves the unit circle) over mu0 and a scale on the friction arms
+(:attr:`~gearlib.model.parameters.GearParameters.friction_arm_scale`); :func:`stability_border` finds
+the border and follows the response towards it.
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ from ..model.mesh import pairs_in_contact
 from ..model.parameters import GearParameters
 from ..model.system import Model, as_parameters, gear_system
 from ..solvers.green import PeriodicGreenKernel, periodic_green_kernel
-from ..solvers.periodic import ParametricInstabilityError, floquet_multipliers, periodic_steady_state
+from ..solvers.periodic import ParametricInstabilityError, floquet_multipliers, is_stable, periodic_steady_state
 from ..solvers.response import dof_index
 from .parallel import map_points
 
@@ -188,59 +189,44 @@ def friction_bound(model: Model, mu0: ArrayLike | None = None, *, dof: str = "y_
 
 @dataclass(frozen=True)
 class FrictionStability:
-    """Largest Floquet multiplier modulus over mu0 and a second parameter (speed or arm scale).
+    """Largest Floquet multiplier modulus over mu0 and a scale on both friction arms.
+
+    (Over mu0 and the speed, :func:`gearlib.studies.sweep.stability_map` with ``name="mu0"`` does it.)
 
     Attributes
     ----------
     params : base parameters.
     mu0 : friction coefficients, shape (n_mu,).
-    name : the second parameter: ``"n_p_rpm"`` or ``"friction_arm_scale"``.
-    values : its values, shape (n_v,).
-    spectral_radius : shape (n_mu, n_v); >= 1 where no stable steady state exists.
+    arm_scale : values of :attr:`~gearlib.model.parameters.GearParameters.friction_arm_scale`, shape (n_s,).
+    spectral_radius : shape (n_mu, n_s); >= 1 where no stable steady state exists.
     """
 
     params: GearParameters
     mu0: NDArray[np.float64]
-    name: str
-    values: NDArray[np.float64]
+    arm_scale: NDArray[np.float64]
     spectral_radius: NDArray[np.float64]
 
     @property
     def unstable(self) -> NDArray[np.bool_]:
-        return self.spectral_radius >= 1.0
-
-    def smallest_unstable_mu0(self) -> NDArray[np.float64]:
-        """For each value of the second parameter, the smallest mu0 of the grid without a stable
-        steady state (NaN where all are stable)."""
-        out = np.full(self.values.size, math.nan)
-        for j in range(self.values.size):
-            hit = np.flatnonzero(self.unstable[:, j])
-            if hit.size:
-                out[j] = self.mu0[hit[0]]
-        return out
-
-
-_SECOND = ("n_p_rpm", "friction_arm_scale")
+        return ~is_stable(self.spectral_radius)
 
 
 def _radius(p: GearParameters) -> float:
     return float(np.abs(floquet_multipliers(p)[0]))
 
 
-def friction_stability(model: Model, mu0: ArrayLike, name: str, values: ArrayLike, *,
+def friction_stability(model: Model, mu0: ArrayLike, arm_scale: ArrayLike, *,
                        executor: Executor | None = None) -> FrictionStability:
-    """Spectral radius of the monodromy matrix over (mu0, ``name``), ``name`` one of ``n_p_rpm`` and
-    ``friction_arm_scale``. ``executor``: see :mod:`gearlib.studies.parallel`."""
+    """Spectral radius of the monodromy matrix over (mu0, arm scale). ``executor``: see
+    :mod:`gearlib.studies.parallel`."""
     p = as_parameters(model)
-    if name not in _SECOND:
-        raise ValueError(f"name={name!r} is invalid: valid names are {', '.join(_SECOND)}")
     mus = np.asarray(mu0, dtype=float).ravel()
-    vals = np.asarray(values, dtype=float).ravel()
-    if mus.size < 1 or vals.size < 1:
-        raise ValueError("mu0 and values must each hold at least one value")
-    points = [p.replace(mu0=float(m), **{name: float(v)}) for m in mus for v in vals]  # validated here
-    rho = np.array(map_points(_radius, points, executor=executor), dtype=float).reshape(mus.size, vals.size)
-    return FrictionStability(p, mus, name, vals, rho)
+    scales = np.asarray(arm_scale, dtype=float).ravel()
+    if mus.size < 1 or scales.size < 1:
+        raise ValueError("mu0 and arm_scale must each hold at least one value")
+    points = [p.replace(mu0=float(m), friction_arm_scale=float(v)) for m in mus for v in scales]  # validated here
+    rho = np.array(map_points(_radius, points, executor=executor), dtype=float).reshape(mus.size, scales.size)
+    return FrictionStability(p, mus, scales, rho)
 
 
 @dataclass(frozen=True)
