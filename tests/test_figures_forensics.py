@@ -46,7 +46,10 @@ def test_the_stability_figure_draws_the_border_and_the_approach():
 def test_the_tables_quote_the_results():
     ours, pair = gl.reconstruct(P, "ours"), gl.reconstruct(P, "one pair only")
     ranked = gf.reconstruction_table([pair, ours])
-    assert "| 1 | one pair only | periodic |" in ranked and f"{ours.score:.2f}" in ranked
+    assert "| 1 | one pair only | periodic |" in ranked
+    assert f"{ours.score:.2f} ({ours.friction_score:.2f}; {ours.frictionless_score:.2f})" in ranked
+    unstable = gf.reconstruction_table([gl.reconstruct(P, "arms in mm")])
+    assert "| no steady state | -- |" in unstable
     fp = gf.fingerprint_table([ours, pair]).splitlines()
     assert len(fp) == 2 + len(gl.FINGERPRINT)
     row = next(line for line in fp if line.startswith("| Y 2x / 1xGMF, without"))

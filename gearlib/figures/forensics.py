@@ -85,19 +85,20 @@ def _score(x: float) -> str:
 
 
 def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = None) -> str:
-    """A Markdown table of the ranked reconstructions: hypothesis, method, the three scores, the Y peak
-    ratio with / without friction, and the frictionless control."""
+    """A Markdown table of the ranked reconstructions: hypothesis, how it was solved, the score with its
+    two parts (friction effect, frictionless shape), the Y peak ratio with / without friction, and the
+    frictionless control. A hypothesis without a steady state is marked so (its reason is
+    :attr:`~gearlib.studies.reconstruction.Reconstruction.note`)."""
     if not results or not all(isinstance(r, Reconstruction) for r in results):
         raise ValueError("results must be a non-empty sequence of Reconstruction (gearlib.reconstruction_search)")
-    lines = ["| rank | hypothesis | solved by | score | friction effect | frictionless shape | "
-             "Y peak with / without | control |",
-             "| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: |"]
+    lines = ["| # | hypothesis | solved by | score (friction; no friction) | Y with / without | control |",
+             "| ---: | --- | --- | --- | ---: | ---: |"]
     for k, r in enumerate(results[:limit], start=1):
         ratio = r.values["Y peak, with / without"]
         control = "--" if not math.isfinite(r.control) else f"{r.control:.2f}"
-        method = r.method if r.stable else f"unstable ({text_cell(r.note)})"
-        lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | {method} | {_score(r.score)} | {_score(r.friction_score)} | "
-                     f"{_score(r.frictionless_score)} | {_score(ratio)} | {control} |")
+        method = r.method if r.stable else "no steady state"
+        score = f"{_score(r.score)} ({_score(r.friction_score)}; {_score(r.frictionless_score)})" if r.stable else "--"
+        lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | {method} | {score} | {_score(ratio)} | {control} |")
     return "\n".join(lines)
 
 
