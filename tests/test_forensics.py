@@ -90,10 +90,12 @@ def test_the_bound_holds_against_the_solver(q):
     assert np.all(b.mesh_force_change_actual <= b.mesh_force_change_bound)
 
 
-def test_no_coulomb_coefficient_doubles_the_y_peak_of_the_book_model():
+@pytest.mark.parametrize("q", [P, P.replace(friction_torque_sign="as-printed", damping_form="as-printed")])
+def test_no_coulomb_coefficient_doubles_the_y_peak_of_the_book_model(q):
     """The claim of the forensics chapter: for every mu0 in [0, 1) the bound stays below the paper's
-    'more than two times' (computed, not assumed: the bound is what the model allows)."""
-    b = gl.friction_bound(P, np.linspace(0.05, 0.95, 7), samples_per_period=128)
+    'more than two times' (computed, not assumed: the bound is what the model allows), for the model
+    as corrected and with the printed Eqs. (12) and (14)."""
+    b = gl.friction_bound(q, np.linspace(0.05, 0.95, 7), samples_per_period=128)
     assert np.all(b.loop_gain < 1.0)
     assert np.all(b.peak_ratio_bound < gl.FRICTION_PEAK_FACTOR)
     assert np.isnan(b.mu0_for_ratio(gl.FRICTION_PEAK_FACTOR))
