@@ -101,3 +101,35 @@ def test_relative_is_each_indicator_over_the_healthy_gear_of_its_mu0():
         np.testing.assert_allclose(rel[:, 0], 1.0, rtol=1e-15)
     with pytest.raises(ValueError, match="healthy gear"):
         gl.crack_depth_sweep(P, [0.5e-3], mu0=[0.1]).relative("rms")
+
+
+@pytest.mark.parametrize("period", [0, 1, 5])
+def test_the_cracked_mesh_damping_and_friction_follow_the_scaled_pair_stiffnesses(period):
+    """In the cracked tooth's periods the pairs share the load as parallel springs, N_i / N = k_i / K_m,
+    so the friction factors and the damping must be the paper's formulas built from the scaled pair
+    stiffnesses (written out here by hand, not taken from gearlib's coefficient functions)."""
+    cm = gl.cracked_mesh(P, 1.2e-3)
+    g = gl.gear_geometry(P)
+    T = g.mesh_period
+    tau = (np.arange(1, 40) / 40.0) * T  # strictly inside the period, away from its start
+    t = period * T + tau
+    rho_p, in_contact = gl.contact_positions(tau, P)
+    cracked_pair = {0: 0, 1: 1}.get(period)  # the cracked tooth enters in period 0 as pair 0
+    k = np.zeros_like(rho_p)
+    for i in range(2):
+        on = in_contact[i]
+        k[i, on] = cm.pair_stiffness(rho_p[i, on], cracked=(i == cracked_pair))
+    K = k.sum(axis=0)
+    share = k / K
+    rho_g = g.n1n2 - rho_p
+    sign = np.sign(rho_p * g.omega_p - rho_g * g.omega_g)
+    mu_i = np.where(in_contact, P.mu0 * sign, 0.0)
+    c = cm.mesh.coefficients(t)
+    np.testing.assert_allclose(c.K_m, K, rtol=1e-12)
+    np.testing.assert_allclose(c.C_m, 2 * P.zeta_mesh * np.sqrt(K * g.equivalent_mass), rtol=1e-12)
+    np.testing.assert_allclose(c.mu, (mu_i * share).sum(axis=0), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(c.a_p, (mu_i * share * rho_p).sum(axis=0), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(c.a_g, (mu_i * share * rho_g).sum(axis=0), rtol=1e-12, atol=1e-15)
+    if cracked_pair is not None:  # the crack shifts the friction off equal sharing in double contact
+        double = in_contact.all(axis=0)
+        assert np.any(np.abs(share[cracked_pair, double] - 0.5) > 1e-3)
