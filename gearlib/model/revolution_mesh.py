@@ -102,6 +102,25 @@ class PeriodClass:
             raise ValueError(f"breakpoints={self.breakpoints!r} is invalid: must be finite times in s")
         object.__setattr__(self, "breakpoints", tuple(float(b) for b in np.unique(bp)))
 
+    def evaluate(self, tau: NDArray[np.float64], index: int | None = None) -> MeshCoefficients:
+        """The class's coefficients at ``tau``, each field a finite float array of tau's shape
+        (a ValueError naming the class, ``classes[index]`` if given, for anything else)."""
+        label = f"classes[{index}]" if index is not None else f"class {self.name or self.coefficients!r}"
+        c = self.coefficients(tau)
+        if not isinstance(c, MeshCoefficients):
+            raise ValueError(f"{label}.coefficients returned {type(c).__name__}: it must return MeshCoefficients")
+        out = {}
+        for f in fields(MeshCoefficients):
+            try:
+                v = np.broadcast_to(np.asarray(getattr(c, f.name), dtype=float), tau.shape)
+            except ValueError:
+                raise ValueError(f"{label}.coefficients returned {f.name} of shape {np.shape(getattr(c, f.name))}: "
+                                 f"it must broadcast to the times' shape {tau.shape}") from None
+            if not np.all(np.isfinite(v)):
+                raise ValueError(f"{label}.coefficients returned non-finite {f.name}")
+            out[f.name] = v
+        return MeshCoefficients(**out)
+
     def edges(self, mesh_period: float) -> NDArray[np.float64]:
         """The piece boundaries 0, breakpoints..., T (s)."""
         return np.concatenate(([0.0], self.breakpoints, [mesh_period]))
@@ -189,7 +208,7 @@ class RevolutionMesh:
         out = {f.name: np.empty(flat.shape) for f in fields(MeshCoefficients)}
         for k in np.unique(ids):
             sel = ids == k
-            values = _evaluated(self.classes[k], local[sel], k)
+            values = self.classes[k].evaluate(local[sel], k)
             for name in out:
                 out[name][sel] = getattr(values, name)
         return MeshCoefficients(**{name: v.reshape(t.shape) for name, v in out.items()})
@@ -244,22 +263,3 @@ def _require_nominal_sliding(p: GearParameters) -> None:
         raise ValueError(f"sliding_velocity_source={p.sliding_velocity_source!r}: the friction then depends on the "
                          "state and the model is nonlinear; the revolution solver needs 'nominal' (use "
                          "gearlib.solvers.simulation.simulate)")
-
-
-def _evaluated(cls: PeriodClass, tau: NDArray[np.float64], index: int | None = None) -> MeshCoefficients:
-    """The class's coefficients at ``tau``, each field a finite float array of tau's shape."""
-    label = f"classes[{index}]" if index is not None else f"class {cls.name or cls.coefficients!r}"
-    c = cls.coefficients(tau)
-    if not isinstance(c, MeshCoefficients):
-        raise ValueError(f"{label}.coefficients returned {type(c).__name__}: it must return MeshCoefficients")
-    out = {}
-    for f in fields(MeshCoefficients):
-        try:
-            v = np.broadcast_to(np.asarray(getattr(c, f.name), dtype=float), tau.shape)
-        except ValueError:
-            raise ValueError(f"{label}.coefficients returned {f.name} of shape {np.shape(getattr(c, f.name))}: "
-                             f"it must broadcast to the times' shape {tau.shape}") from None
-        if not np.all(np.isfinite(v)):
-            raise ValueError(f"{label}.coefficients returned non-finite {f.name}")
-        out[f.name] = v
-    return MeshCoefficients(**out)

@@ -57,8 +57,6 @@ from ..model.revolution_mesh import (  # noqa: F401 - the mesh's names, re-expor
     CoefficientFunction,
     PeriodClass,
     RevolutionMesh,
-    _evaluated,
-    _require_nominal_sliding,
     coefficients_with_stiffness,
     paper_period_class,
     paper_revolution_mesh,
@@ -191,7 +189,7 @@ def _class_maps(sys_: GearSystem, cls: PeriodClass, s: _Settings) -> _ClassMaps:
     live = np.flatnonzero(h > 0.0)  # a sample on a panel edge makes an empty hop (identity)
     n_live = live.size
     tau = np.concatenate((mid[live] - g * h[live], mid[live] + g * h[live], inside))
-    coeffs = _evaluated(cls, tau)
+    coeffs = cls.evaluate(tau)
     A_all = sys_.state_matrices(coeffs, reduced=True)
     A1, A2, A_pts = A_all[:n_live], A_all[n_live:2 * n_live], A_all[2 * n_live:]
     inside_coeffs = MeshCoefficients(*(getattr(coeffs, f.name)[2 * n_live:] for f in fields(MeshCoefficients)))
