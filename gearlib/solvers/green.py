@@ -133,15 +133,14 @@ def periodic_green_kernel(
             Z = P[k] @ Z
         # The impulses of all earlier periods: the periodic state at t = 0.
         Z = np.linalg.solve(np.eye(m) - monodromy, Z)
-        # Pass 2: the periodic response at every node; at its own node an impulse counts half.
+        # Pass 2: the periodic response at every node; at its own node an impulse counts half (the
+        # impulse at t_k changes only column k, so one product per output serves both sides).
         out = {o: np.empty((n, n)) for o in C}
         for k in range(n):
-            before = {o: C[o][k] @ Z for o in C}
-            Z[:, k] += b
             for o in C:
-                row = C[o][k] @ Z
-                row[k] = 0.5 * (row[k] + before[o][k])
-                out[o][k] = row
+                out[o][k] = C[o][k] @ Z
+                out[o][k, k] += 0.5 * (C[o][k] @ b)
+            Z[:, k] += b
             Z = P[k] @ Z
         for o in C:
             kernels[o][name] = out[o]

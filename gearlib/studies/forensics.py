@@ -129,17 +129,16 @@ class FrictionBound:
         return float(self.mu0[hit[0]]) if hit.size else math.nan
 
 
-def _kernel(p0: GearParameters, dof: str, n: int) -> tuple[PeriodicGreenKernel, NDArray[np.float64]]:
+def _kernel(p0: GearParameters, dof: str, n: int) -> PeriodicGreenKernel:
     """The frictionless model's Green kernel from the three friction loads to the DOF's acceleration
-    and to the mesh force, and the mesh-force rows at the nodes."""
+    and to the mesh force."""
     sys0 = gear_system(p0)
     t = np.arange(n) * sys0.mesh_period / n
     coeffs = sys0.coefficients(t)
     A = sys0.state_matrices(coeffs)
     accel_row = A[:, sys0.n_positions() + dof_index(dof), :]  # d/dt of the DOF's velocity
     rows = sys0.mesh_force_rows(coeffs)
-    kernel = periodic_green_kernel(sys0, sys0.friction_load_vectors(), {"acceleration": accel_row, "N": rows}, n)
-    return kernel, rows
+    return periodic_green_kernel(sys0, sys0.friction_load_vectors(), {"acceleration": accel_row, "N": rows}, n)
 
 
 def friction_bound(model: Model, mu0: ArrayLike | None = None, *, dof: str = "y_p",
@@ -158,7 +157,7 @@ def friction_bound(model: Model, mu0: ArrayLike | None = None, *, dof: str = "y_
     if mus.size < 1 or not np.all(np.isfinite(mus)) or np.any(mus <= 0):
         raise ValueError("mu0 must hold positive, finite friction coefficients")
     p0 = p.replace(mu0=0.0)
-    kernel, _ = _kernel(p0, dof, samples_per_period)
+    kernel = _kernel(p0, dof, samples_per_period)
     ss0 = periodic_steady_state(p0, samples_per_period=samples_per_period)
     N0 = np.abs(ss0.mesh_force)
     a0 = ss0.acceleration_of(dof)

@@ -24,6 +24,7 @@ import math
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -275,7 +276,9 @@ def _solve(h: Hypothesis, q: GearParameters) -> tuple[Response, Response, str]:
     return c.without, c.with_, c.method
 
 
+@lru_cache(maxsize=16)
 def _baseline_peak(p: GearParameters) -> float:
+    """Our frictionless Y peak, the controls' reference: solved once per base, not per hypothesis."""
     return friction_comparison(p.replace(mu0=0.0)).without.peak_of("y_p")
 
 
