@@ -14,6 +14,7 @@ chapters:
   - file: book/beyond
   - file: book/cracked_tooth
   - file: book/crack_detection
+  - file: book/stiffness_models
   - file: book/scorecard
   - file: book/gaps
   - file: book/forensics

@@ -26,7 +26,8 @@ only from its own folder or from a folder below it, and never in a cycle.
 ``solvers/``    modes, steady state over a mesh period and over a revolution, time integration,
                 spectra, condition indicators, the response protocol every result follows
 ``studies/``    the questions the chapters ask: friction comparison, modal and bearing scans, speed
-                sweeps and stability maps, identification, variants, the scorecard, a cracked tooth
+                sweeps and stability maps, identification, variants, the scorecard, a cracked tooth,
+                the tooth-stiffness models side by side, crack detection
 ``figures/``    draw results (never solve)
 ``course_kit``  the paper's figures as files for slides (solves, then calls the figures)
 ``widgets/``    controls -> a study -> a figure
@@ -68,7 +69,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ".model.mesh": ("MeshSegment", "contact_positions", "pairs_in_contact", "mesh_stiffness", "mesh_damping",
                     "mean_mesh_stiffness", "static_mesh_load", "mesh_damping_coefficient", "mesh_segments",
                     "switching_times", "period_average", "pitch_point_times", "zero_sliding_arm"),
-    ".model.tooth_stiffness": ("ToothProperties", "Crack", "ToothGeometry", "PairToothGeometry", "ToothCompliances",
+    ".model.tooth_stiffness": ("ToothProperties", "StiffnessModel", "STIFFNESS_MODELS", "CLAMPS", "Crack", "ToothGeometry", "PairToothGeometry", "ToothCompliances",
                                "tooth_geometry", "max_crack_depth", "pair_stiffnesses", "cracked_pairs",
                                "tooth_compliances", "pair_stiffness", "pe_mesh_stiffness"),
     ".model.iso6336": ("ISO6336Stiffness", "iso6336_stiffness", "iso6336_single_pair_stiffness"),
@@ -123,6 +124,8 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                                 "BEST_RECONSTRUCTION", "X_CONTROL_LIMIT", "best_reconstruction"),
     ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",
                                "INDICATOR_NAMES"),
+    ".studies.stiffness_models": ("CRACK_FRACTIONS", "PairCase", "book_pair", "wu2008_pair",
+                                  "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
                            "detection_study", "noise_levels"),
 }

@@ -33,6 +33,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     "response_views": ("TimeResponseView", "SpectrumView"),
     "scorecard": ("scorecard_table", "figure_table", "variant_table", "amplitude_rows", "paper_vs_ours_figure", "identification_figure", "damping_assumption_figure", "variant_response_figure"),
     "stiffness": ("mesh_stiffness_figure",),
+    "stiffness_models": ("stiffness_models_figure", "stiffness_model_presets_table", "stiffness_model_table", "detection_by_model_table"),
     "sweep": ("convergence_check_figure", "floquet_multipliers_figure", "order_plot_figure", "stability_chart_figure", "DOF_LABELS", "PARAMETER_LABELS"),
 }
 

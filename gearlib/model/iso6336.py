@@ -5,7 +5,9 @@ c'_th = 1 / q', q' = C1 + C2/z_n1 + C3/z_n2 + C4 x1 + C5 x1/z_n1 + C6 x2 + C7 x2
 (mm um / N), c' = c'_th C_M C_R C_B cos(beta), C_M = 0.8 and C_R = 1 for solid discs,
 C_B = [1 + 0.5 (1.2 - h_fP/m)] [1 - 0.02 (20 deg - alpha_Pn)] (ISO 6336-1:2006, method B;
 coefficients as implemented and checked against ISO/TR 6336-30 in G. Reboucas' Drivetrain code).
-ISO's subscript 1 is the wheel with fewer teeth (here the paper's driven gear, z = 47).
+ISO's subscript 1 is the wheel with fewer teeth (here the paper's driven gear, z = 47). The mesh
+stiffness, ISO's mean over the mesh of the stiffness along the line of action, is
+c_gamma_alpha = c' (0.75 eps_alpha + 0.25) (ISO 6336-1:2006, method B, for eps_alpha >= 1.2).
 
 C_M = 0.8 is ISO's calibration from the theoretical stiffness to measured ones, not a tolerance:
 the comparison with a potential-energy model is with c'_th (before C_M) as much as with c'.
@@ -19,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from .geometry import gear_geometry
 from .parameters import GearParameters
 from .tooth_stiffness import ToothProperties
 
@@ -49,6 +52,8 @@ class ISO6336Stiffness:
         E / E_steel with E_steel = 206 GPa, applied to both per-pair stiffnesses below.
     face_width : float
         b, m.
+    contact_ratio : float
+        eps_alpha of the pair (:attr:`gearlib.model.geometry.Geometry.contact_ratio`).
     """
 
     q_prime: float
@@ -59,6 +64,17 @@ class ISO6336Stiffness:
     c_prime: float
     material_factor: float
     face_width: float
+    contact_ratio: float
+
+    @property
+    def c_gamma(self) -> float:
+        """Mesh stiffness c_gamma_alpha = c' (0.75 eps_alpha + 0.25), N / (mm um) (steel/steel)."""
+        return self.c_prime * (0.75 * self.contact_ratio + 0.25)
+
+    @property
+    def mesh_stiffness(self) -> float:
+        """c_gamma_alpha b, N/m: ISO's mean mesh stiffness of the pair."""
+        return self.c_gamma * self._per_unit
 
     @property
     def single_pair(self) -> float:
@@ -99,6 +115,7 @@ def iso6336_stiffness(p: GearParameters, tooth: ToothProperties = ToothPropertie
         c_prime=c_th * c_m * c_r * c_b,
         material_factor=tooth.youngs_modulus / _ISO_E_STEEL,
         face_width=tooth.face_width,
+        contact_ratio=gear_geometry(p).contact_ratio,
     )
 
 

@@ -47,6 +47,24 @@ Wu, Zuo & Parey 2008)
   r_f cos(theta_f).
 * Hertzian contact: k_h = pi E b / (4 (1 - nu^2)), constant along the path (Yang & Lin 1987).
 
+Model variants
+--------------
+The literature disagrees on two of these choices, and both are large (the book's chapter "A cracked
+tooth" shows by how much). :class:`ToothProperties` has a switch for each, handled only here:
+
+* ``clamp``: the cantilever clamped at the root circle (above: this book's default) or at the base
+  circle, as Tian (2004) and Wu, Zuo & Parey (2008) clamp it whatever the root radius. With the base
+  clamp the involute is integrated from the contact point to the base circle (alpha = alpha_2), nothing
+  below it, and the crack starts on the base circle, where the half thickness is r_b sin(alpha_2).
+  When the root circle lies above the base circle (both wheels of Table 1) that integral runs through
+  the gear body below the root circle: Tian's beam is then longer than the tooth.
+* ``fillet_foundation``: Sainsot's gear-body term in the series sum, or not (Tian 2004 and Wu et al.
+  2008 have none).
+
+:data:`STIFFNESS_MODELS` names the four combinations, three of them published models.
+A crack whose path passes the tooth's centreline (Mohammed, Rantatalo & Aidanpaa 2013) is not
+modelled: the depth stays within :func:`max_crack_depth`.
+
 Every term is proportional to the face width b (all compliances carry 1/(E b)), so k scales with b:
 ``k(b) = k(b0) b / b0``; to match the paper's k_pair, scale b.
 
@@ -87,6 +105,8 @@ Chaari F., Fakhfakh T., Haddar M. (2009) Analytical modelling of spur gear tooth
 on gearmesh stiffness. Eur. J. Mech. A/Solids 28(3), 461-468.
 Liang X., Zuo M.J., Pandey M. (2014) Analytical evaluation of time-varying mesh stiffness for
 planetary gear system. Mech. Mach. Theory 76, 20-38.
+Mohammed O.D., Rantatalo M., Aidanpaa J.-O. (2013) Improving mesh stiffness calculation of cracked
+gears for the purpose of vibration-based fault analysis. Eng. Fail. Anal. 34, 235-251.
 Ma H., Pang X., Feng R., Song R., Wen B. (2015) Improved time-varying mesh stiffness model of cracked
 spur gears. Eng. Fail. Anal. 55, 271-287.
 """
@@ -107,6 +127,9 @@ from .parameters import GearParameters
 
 __all__ = [
     "ToothProperties",
+    "StiffnessModel",
+    "STIFFNESS_MODELS",
+    "CLAMPS",
     "Crack",
     "ToothGeometry",
     "PairToothGeometry",
@@ -176,6 +199,18 @@ class ToothProperties:
         h_fi = r_f / r_int in [1.4, 7] over which Sainsot et al. (2004) fitted their fillet-foundation
         formula. Default 0.5 (a shaft bore of half the root radius; the paper's wheels are "solid
         discs" on shafts of unstated size).
+    clamp : {"root", "base"}
+        Where the cantilever is clamped. ``"root"`` (default, this book): at the root circle -- the
+        involute down to the root circle when it lies above the base circle, else the involute to the
+        base circle and a straight flank below it (Liang, Zuo & Pandey 2014). ``"base"``: at the base
+        circle, whatever the root radius, as Tian (2004) and Wu, Zuo & Parey (2008) do; the crack then
+        starts on the base circle.
+    fillet_foundation : bool
+        Whether the fillet-foundation compliance of Sainsot, Velex & Duverger (2004) is in the series
+        sum (default True). Tian (2004) and Wu et al. (2008) have no such term.
+
+    The named combinations of ``clamp`` and ``fillet_foundation`` that reproduce published models
+    are :data:`STIFFNESS_MODELS`; :meth:`from_model` builds one, :attr:`model_name` names one.
     """
 
     face_width: float = 10.0e-3
@@ -184,8 +219,14 @@ class ToothProperties:
     dedendum_coefficient: float = 1.25
     root_fillet_coefficient: float = 0.38
     bore_ratio: float = 0.5
+    clamp: str = "root"
+    fillet_foundation: bool = True
 
     def __post_init__(self) -> None:
+        if self.clamp not in CLAMPS:
+            raise ValueError(f"clamp={self.clamp!r} is invalid: one of {', '.join(map(repr, CLAMPS))}")
+        if not isinstance(self.fillet_foundation, bool):
+            raise ValueError(f"fillet_foundation={self.fillet_foundation!r} is invalid: True or False")
         _check("face_width", self.face_width, 0.0, math.inf)
         _check("youngs_modulus", self.youngs_modulus, 0.0, math.inf)
         _check("poisson_ratio", self.poisson_ratio, 0.0, 0.5, closed_lo=True)
@@ -197,6 +238,82 @@ class ToothProperties:
     def shear_modulus(self) -> float:
         """G = E / (2 (1 + nu)), Pa."""
         return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
+
+    @classmethod
+    def from_model(cls, name: str, **fields: object) -> "ToothProperties":
+        """The tooth of the named stiffness model (a key of :data:`STIFFNESS_MODELS`); ``fields``
+        set the other properties (face width, material, rack, bore).
+
+        Examples
+        --------
+        >>> ToothProperties.from_model("tian2004", face_width=16e-3).clamp
+        'base'
+        """
+        if name not in STIFFNESS_MODELS:
+            raise ValueError(f"name={name!r} is invalid: one of {', '.join(map(repr, STIFFNESS_MODELS))}")
+        m = STIFFNESS_MODELS[name]
+        return cls(clamp=m.clamp, fillet_foundation=m.fillet_foundation, **fields)  # type: ignore[arg-type]
+
+    @property
+    def model_name(self) -> str:
+        """The key of :data:`STIFFNESS_MODELS` whose switches this tooth has."""
+        return next(k for k, m in STIFFNESS_MODELS.items()
+                    if (m.clamp, m.fillet_foundation) == (self.clamp, self.fillet_foundation))
+
+
+#: Where the cantilever of :class:`ToothProperties` can be clamped.
+CLAMPS = ("root", "base")
+
+
+@dataclass(frozen=True)
+class StiffnessModel:
+    """A published combination of the tooth-stiffness terms (a preset of :class:`ToothProperties`).
+
+    Attributes
+    ----------
+    name : key in :data:`STIFFNESS_MODELS`.
+    label : who uses it, for tables and legends.
+    clamp, fillet_foundation : the switches of :class:`ToothProperties` it sets.
+    source : what it follows, with its references.
+    """
+
+    name: str
+    label: str
+    clamp: str
+    fillet_foundation: bool
+    source: str
+
+    @property
+    def switches(self) -> str:
+        """The two choices in words, e.g. ``"base clamp, no fillet"``."""
+        return f"{self.clamp} clamp, {'fillet' if self.fillet_foundation else 'no fillet'}"
+
+
+#: The stiffness models side by side in the book: every combination of the two switches, three of them
+#: published. Every preset shares the Hertzian term (Yang & Lin 1987) and Tian's (2004) bending, shear
+#: and axial energies; they differ in where the cantilever ends and in the gear body's share.
+STIFFNESS_MODELS: dict[str, StiffnessModel] = {
+    m.name: m for m in (
+        StiffnessModel(
+            "book", "this book", "root", True,
+            "Tian (2004) energies integrated down to the root circle (Liang, Zuo & Pandey 2014: root circle "
+            "above the base circle), fillet foundation of Sainsot, Velex & Duverger (2004), Hertz after "
+            "Yang & Lin (1987); crack from the root (Chen & Shao 2011, uniform depth)."),
+        StiffnessModel(
+            "tian2004", "Tian 2004, Wu et al. 2008", "base", False,
+            "Tian (2004) and Wu, Zuo & Parey (2008): Hertz, bending, shear and axial compression of the "
+            "involute cantilever clamped at the base circle; no gear-body term; crack from the base circle."),
+        StiffnessModel(
+            "sainsot2004", "Tian + Sainsot et al. 2004", "base", True,
+            "Tian's cantilever clamped at the base circle in series with the fillet foundation of Sainsot, "
+            "Velex & Duverger (2004): the later potential-energy models add Sainsot's term to Tian's "
+            "energies (e.g. Chen & Shao 2011; where each clamps its tooth is that paper's choice)."),
+        StiffnessModel(
+            "root_no_fillet", "no fillet (not published)", "root", False,
+            "This book's cantilever without the gear body: not a published model, it isolates the share of "
+            "the fillet foundation."),
+    )
+}
 
 
 @dataclass(frozen=True)
@@ -233,12 +350,16 @@ class ToothGeometry:
     base_radius, root_radius, tip_radius : r_b, r_f = r - h_fP, r_a.
     alpha_2 : half tooth angle on the base circle, pi / (2 z) + inv(alpha) (zero profile shift).
     root_above_base : True when r_f > r_b (z > 41 for 20 deg and h_fP = 1.25 m).
-    root_half_thickness : half thickness of the modelled tooth at its root (where it meets the root
-        circle), m: the crack starts there.
-    root_height : height of the modelled tooth's root section above the wheel centre, m.
+    clamp : where the cantilever is clamped, ``"root"`` or ``"base"`` (:attr:`ToothProperties.clamp`).
+    straight_flank : True when a straight flank of the base-circle half thickness continues the
+        involute from the base circle down to the root circle (root clamp, root below base circle).
+    root_half_thickness : half thickness of the modelled tooth at its clamped section (the root
+        circle, or the base circle for the base clamp), m: the crack starts there.
+    root_height : height of that section above the wheel centre, m.
     theta_f : half angle of the tooth where its fillet meets the root circle (Sainsot's theta_f).
     involute_start : integration variable alpha (Tian 2004) at the lower end of the involute: where it
-        meets the root circle when root_above_base, else alpha_2 (the base circle).
+        meets the root circle for the root clamp with the root above the base circle, else alpha_2
+        (the base circle).
     """
 
     z: int
@@ -248,6 +369,8 @@ class ToothGeometry:
     tip_radius: float
     alpha_2: float
     root_above_base: bool
+    clamp: str
+    straight_flank: bool
     root_half_thickness: float
     root_height: float
     theta_f: float
@@ -271,13 +394,16 @@ def _tooth(z: int, r: float, r_b: float, r_a: float, alpha: float, tooth: ToothP
             f"r_f = {r_f * 1e3:.4g} mm: the root radius must be positive"
         )
     alpha_2 = math.pi / (2.0 * z) + math.tan(alpha) - alpha
-    if r_f > r_b:
+    if tooth.clamp == "root" and r_f > r_b:
         # The involute point at radius r has roll angle sqrt((r/r_b)^2 - 1) = alpha_2 - alpha (Tian's variable).
         start = alpha_2 - math.sqrt((r_f / r_b) ** 2 - 1.0)
         h_root = r_b * (math.sin(start) + (alpha_2 - start) * math.cos(start))
+        height = math.sqrt(r_f**2 - h_root**2)
     else:
+        # Clamped at the base circle (Tian's tooth, or the base circle above a lower root circle).
         start = alpha_2
         h_root = r_b * math.sin(alpha_2)
+        height = math.sqrt(r_f**2 - h_root**2) if tooth.clamp == "root" else r_b * math.cos(alpha_2)
     rho, h_f = tooth.root_fillet_coefficient, tooth.dedendum_coefficient
     theta_f = (math.pi / 2.0 + 2.0 * (h_f - rho) * math.tan(alpha) + 2.0 * rho / math.cos(alpha)) / z
     return ToothGeometry(
@@ -288,8 +414,10 @@ def _tooth(z: int, r: float, r_b: float, r_a: float, alpha: float, tooth: ToothP
         tip_radius=r_a,
         alpha_2=alpha_2,
         root_above_base=r_f > r_b,
+        clamp=tooth.clamp,
+        straight_flank=tooth.clamp == "root" and r_f <= r_b,
         root_half_thickness=h_root,
-        root_height=math.sqrt(r_f**2 - h_root**2),
+        root_height=height,
         theta_f=theta_f,
         involute_start=start,
     )
@@ -414,7 +542,7 @@ def _cantilever(
             y = r_b * (np.cos(x) - phi * np.sin(x))
             h = r_b * (np.sin(x) + phi * np.cos(x))
             out.append((y, h, wt * r_b * phi * np.cos(x)))  # dy = -r_b phi cos(x) dx, reversed limits
-        if not w.root_above_base:
+        if w.straight_flank:
             # Straight flank of the base-circle half thickness from the base circle down to the root.
             y, wt = _gauss(np.full_like(lo, w.root_height), np.full_like(lo, r_b * math.cos(a2)))
             out.append((y, np.full_like(y, r_b * math.sin(a2)), wt))  # exact: M^2 is quadratic in y
@@ -472,7 +600,9 @@ def _involute_alpha_at(w: ToothGeometry, h_q: float) -> float:
 
 
 def _fillet(w: ToothGeometry, alpha_1: NDArray[np.float64], tooth: ToothProperties) -> NDArray[np.float64]:
-    """Fillet-foundation compliance, m/N (Sainsot, Velex & Duverger 2004)."""
+    """Fillet-foundation compliance, m/N (Sainsot, Velex & Duverger 2004); zero if the model has none."""
+    if not tooth.fillet_foundation:
+        return np.zeros_like(alpha_1)
     h_fi = 1.0 / tooth.bore_ratio
     th = w.theta_f
     terms = np.array([1.0 / th**2, h_fi**2, h_fi / th, 1.0 / th, h_fi, 1.0])

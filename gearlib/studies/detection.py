@@ -36,6 +36,7 @@ from ..model.parameters import GearParameters
 from ..model.system import Model, as_parameters
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
 from ..solvers.revolution import PropagatorCache, error_steady_state, revolution_steady_state
+from ..model.tooth_stiffness import ToothProperties
 from .cracked_tooth import cracked_mesh
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
@@ -114,6 +115,7 @@ class DetectionStudy:
     healthy : indicator values of the healthy gears, shape (n_mu, n_sig, n_ind, R).
     cracked : of the cracked ones, shape (n_mu, n_sig, n_ind, n_d, R).
     thresholds : (1 - false alarm) quantiles of ``healthy``, shape (n_mu, n_sig, n_ind).
+    tooth : the tooth-stiffness model of the gears (:class:`~gearlib.model.tooth_stiffness.ToothProperties`).
     """
 
     params: GearParameters
@@ -126,6 +128,7 @@ class DetectionStudy:
     healthy: NDArray[np.float64]
     cracked: NDArray[np.float64]
     thresholds: NDArray[np.float64]
+    tooth: ToothProperties = ToothProperties()
 
     @property
     def probability_of_detection(self) -> NDArray[np.float64]:
@@ -162,10 +165,12 @@ class DetectionStudy:
         return np.where(np.all(np.isnan(d), axis=-1), np.nan, np.nanmin(np.where(np.isnan(d), np.inf, d), axis=-1))
 
 
-def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[str, ...]) -> dict[str, float]:
+def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[str, ...],
+                 tooth: ToothProperties | None = None) -> dict[str, float]:
     """sigma of the raw record's noise per signal: the RMS about the mean of the perfect, frictionless
-    healthy gear's pinion Y acceleration (every accelerometer) or transmission error, over 10^(snr / 20)."""
-    state = revolution_steady_state(cracked_mesh(p.replace(mu0=0.0), 0.0).mesh,
+    healthy gear's pinion Y acceleration (every accelerometer) or transmission error, over 10^(snr / 20).
+    ``tooth``: the tooth-stiffness model of the gear (default :class:`ToothProperties`)."""
+    state = revolution_steady_state(cracked_mesh(p.replace(mu0=0.0), 0.0, tooth=tooth).mesh,
                                     samples_per_period=settings.samples_per_period)
     y = state.acceleration[2]  # y_p
     te = state.state[:, 0]
@@ -174,23 +179,26 @@ def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[
     return {s: rms["transmission_error" if s == "transmission_error" else "acceleration"] for s in signals}
 
 
-def _checked_depths(p: GearParameters, depths: ArrayLike) -> NDArray[np.float64]:
+def _checked_depths(p: GearParameters, depths: ArrayLike, tooth: ToothProperties | None) -> NDArray[np.float64]:
     d = np.asarray(depths, dtype=float).ravel()
     if d.size == 0 or not np.all(np.isfinite(d)) or np.any(d <= 0.0) or np.any(np.diff(d) <= 0.0):
         raise ValueError(f"depths={depths!r} is invalid: increasing positive crack depths, m")
-    cracked_mesh(p, float(d[-1]))  # the deepest must be within the crack model (ValueError naming the limit)
+    cracked_mesh(p, float(d[-1]), tooth=tooth)  # the deepest must be within the crack model (ValueError naming the limit)
     return d
 
 
 def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = None, *,
                     settings: DetectionSettings | None = None,
                     signals: tuple[str, ...] = DETECTION_SIGNALS,
-                    indicators: tuple[str, ...] = DIAGNOSTIC_INDICATORS) -> DetectionStudy:
+                    indicators: tuple[str, ...] = DIAGNOSTIC_INDICATORS,
+                    tooth: ToothProperties | None = None) -> DetectionStudy:
     """The detection study of the module docstring for crack ``depths`` (m) and friction coefficients
-    ``mu0`` (default: none and the model's)."""
+    ``mu0`` (default: none and the model's). ``tooth`` chooses the tooth-stiffness model (a preset of
+    :data:`~gearlib.model.tooth_stiffness.STIFFNESS_MODELS` by :meth:`ToothProperties.from_model`;
+    default the book's), scaled to the paper's mean mesh stiffness as in :func:`cracked_mesh`."""
     p = as_parameters(model)
     s = DetectionSettings() if settings is None else settings
-    d = _checked_depths(p, depths)
+    d = _checked_depths(p, depths, tooth)
     mus = np.asarray((0.0, p.mu0) if mu0 is None else mu0, dtype=float).ravel()
     if mus.size == 0 or np.any(~np.isfinite(mus)) or np.any(mus < 0.0) or np.any(mus > 1.0):
         raise ValueError(f"mu0={mu0!r} is invalid: friction coefficients in [0, 1]")
@@ -200,7 +208,7 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     if not inds or any(x not in DIAGNOSTIC_INDICATORS for x in inds):
         raise ValueError(f"indicators={indicators!r} is invalid: names from {', '.join(DIAGNOSTIC_INDICATORS)}")
     R, N = s.n_realisations, s.n_revolutions
-    noise = noise_levels(p, s, sigs)
+    noise = noise_levels(p, s, sigs, tooth)
     errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed)
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
     rng = np.random.default_rng(s.seed + 2)
@@ -217,7 +225,7 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
         cache = PropagatorCache()
         solve = dict(n_revolutions=N, outputs=sigs, samples_per_period=s.samples_per_period, cache=cache,
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
-        h = error_steady_state(cracked_mesh(q, 0.0).mesh, errors_h, **solve)
+        h = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_h, **solve)
         reference = {}
         cracked_noise = {name: noise_draw(name) for name in sigs}  # common to every depth
         for k, name in enumerate(sigs):
@@ -228,11 +236,12 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
             for m, ind in enumerate(inds):
                 healthy[i, k, m] = values.value(ind)
         for j, depth in enumerate(d):
-            c = error_steady_state(cracked_mesh(q, float(depth)).mesh, errors_c, **solve)
+            c = error_steady_state(cracked_mesh(q, float(depth), tooth=tooth).mesh, errors_c, **solve)
             for k, name in enumerate(sigs):
                 values = diagnostic_indicators(c.averages[name] + cracked_noise[name], q.z_p,
                                                reference_variance=reference[name])
                 for m, ind in enumerate(inds):
                     cracked[i, k, m, j] = values.value(ind)
     thresholds = np.quantile(healthy, 1.0 - s.false_alarm, axis=-1)
-    return DetectionStudy(p, s, d, mus, sigs, inds, noise, healthy, cracked, thresholds)
+    return DetectionStudy(p, s, d, mus, sigs, inds, noise, healthy, cracked, thresholds,
+                          ToothProperties() if tooth is None else tooth)
