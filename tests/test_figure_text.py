@@ -139,6 +139,13 @@ def detection() -> SimpleNamespace:
     return SimpleNamespace(p=p, signals=signals, study=study)
 
 
+@cache
+def _stiffness_models():
+    from gearlib import stiffness_model_comparison
+
+    return stiffness_model_comparison()
+
+
 def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
     """name -> (build the figure as its chapter does, the figure functions it exercises)."""
     from gearlib import friction_bound, friction_stability, stability_border
@@ -147,6 +154,7 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
     from gearlib.figures import forensics as fo
     from gearlib.figures import friction as fr
     from gearlib.figures import geometry, model, modes, response, scorecard, stiffness
+    from gearlib.figures import stiffness_models as sm
     from gearlib.figures import sweep as sw
     from gearlib.studies.identification import identification_study
     from gearlib.studies.scorecard import score_rows
@@ -232,6 +240,8 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
         "crack_detection: detection_probability_figure": (
             lambda: dt.detection_probability_figure(detection().study, mu_indices=(0, 1, 2), reference=1),
             ["detection.detection_probability_figure"]),
+        "stiffness_models: stiffness_models_figure": (
+            lambda: sm.stiffness_models_figure(_stiffness_models()), ["stiffness_models.stiffness_models_figure"]),
         "crack_detection: smallest_detectable_figure": (
             lambda: dt.smallest_detectable_figure(detection().study), ["detection.smallest_detectable_figure"]),
         "forensics: friction_bound_figure": (
