@@ -3,7 +3,7 @@
 ``python -m gearlib scorecard [--json] [--set NAME=VALUE ...]``: the paper's numbers next to the model's.
 ``python -m gearlib figures --out DIR [--format svg|pdf|png]``: every figure of the paper as the book
 regenerates it, one file per figure (needs the ``figures`` extra).
-``python -m gearlib crack --depth Q [--mu0 MU] [--angle DEG] [--dof y_p] [--json] [--set ...]``: the
+``python -m gearlib crack --depth Q [--mu0 MU] [--angle DEG] [--dof y_p] [--tooth-model book] [--json] [--set ...]``: the
 condition indicators of the steady vibration over one pinion revolution with a root crack of depth
 Q (m) on one pinion tooth, next to the healthy gear's (:mod:`gearlib.studies.cracked_tooth`).
 """
@@ -41,29 +41,35 @@ def _parser() -> argparse.ArgumentParser:
     ck.add_argument("--angle", type=float, default=45.0, metavar="DEG", help="crack angle, degrees (default 45)")
     ck.add_argument("--mu0", type=float, default=None, help="friction coefficient (default: the parameters')")
     ck.add_argument("--dof", default="y_p", choices=("y_p", "x_p", "y_g", "x_g"), help="watched acceleration")
+    ck.add_argument("--tooth-model", default="book", metavar="NAME",
+                    help="tooth-stiffness preset, a key of gearlib.STIFFNESS_MODELS (default: book)")
     ck.add_argument("--json", action="store_true", help="print one JSON object")
     ck.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="change a parameter (SI units)")
     return ap
 
 
 def _crack(args: argparse.Namespace, params: GearParameters) -> int:
+    from .model.tooth_stiffness import ToothProperties
     from .studies.cracked_tooth import INDICATOR_NAMES, crack_depth_sweep
 
     mu0 = params.mu0 if args.mu0 is None else args.mu0
     try:
+        tooth = ToothProperties.from_model(args.tooth_model)
         sweep = crack_depth_sweep(params.replace(mu0=mu0), [0.0, args.depth], [mu0], dof=args.dof,
-                                  angle_deg=args.angle)
+                                  angle_deg=args.angle, tooth=tooth)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     healthy, cracked = sweep.indicators[0]
     data = {"depth_m": args.depth, "angle_deg": args.angle, "mu0": mu0, "dof": args.dof,
+            "tooth_model": args.tooth_model,
             "healthy": {n: float(getattr(healthy, n)) for n in INDICATOR_NAMES},
             "cracked": {n: float(getattr(cracked, n)) for n in INDICATOR_NAMES}}
     if args.json:
         print(json.dumps(data, indent=2))
         return 0
-    print(f"crack {args.depth * 1e3:.3g} mm at {args.angle:g} deg, mu0 = {mu0:g}, acceleration {args.dof}")
+    print(f"crack {args.depth * 1e3:.3g} mm at {args.angle:g} deg, mu0 = {mu0:g}, acceleration {args.dof}, "
+          f"tooth model {args.tooth_model}")
     print(f"  {'indicator':15s} {'healthy':>12s} {'cracked':>12s}")
     for n in INDICATOR_NAMES:
         print(f"  {n:15s} {data['healthy'][n]:12.4g} {data['cracked'][n]:12.4g}")

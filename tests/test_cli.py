@@ -213,6 +213,20 @@ def test_crack_command_reports_the_indicators(capsys):
     assert "sideband_index" in capsys.readouterr().out
 
 
+def test_crack_command_takes_a_tooth_stiffness_preset(capsys):
+    from gearlib import ToothProperties
+    from gearlib.studies.cracked_tooth import crack_indicators
+
+    assert main(["crack", "--depth", "1e-3", "--tooth-model", "tian2004", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["tooth_model"] == "tian2004"
+    want = crack_indicators(GearParameters(), 1e-3, tooth=ToothProperties.from_model("tian2004"))
+    assert data["cracked"]["fm4"] == pytest.approx(want.fm4, rel=1e-9)
+    assert want.fm4 != pytest.approx(crack_indicators(GearParameters(), 1e-3).fm4, rel=1e-3)
+    assert main(["crack", "--depth", "1e-3", "--tooth-model", "wu"]) == 2
+    assert "name='wu' is invalid: one of 'book', 'tian2004', 'sainsot2004', 'root_no_fillet'" in capsys.readouterr().err
+
+
 def test_crack_command_rejects_a_crack_the_model_cannot_hold(capsys):
     assert main(["crack", "--depth", "5e-3"]) == 2
     assert "depth" in capsys.readouterr().err
