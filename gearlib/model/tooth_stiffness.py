@@ -251,6 +251,10 @@ class ToothProperties:
         """
         if name not in STIFFNESS_MODELS:
             raise ValueError(f"name={name!r} is invalid: one of {', '.join(map(repr, STIFFNESS_MODELS))}")
+        clash = sorted({"clamp", "fillet_foundation"} & set(fields))
+        if clash:
+            raise ValueError(f"{clash[0]}={fields[clash[0]]!r} is invalid here: the model {name!r} sets it "
+                             "(build ToothProperties(...) directly for another combination)")
         m = STIFFNESS_MODELS[name]
         return cls(clamp=m.clamp, fillet_foundation=m.fillet_foundation, **fields)  # type: ignore[arg-type]
 

@@ -187,6 +187,8 @@ def test_presets_are_named_and_the_switches_are_checked():
         ToothProperties(fillet_foundation=1)
     with pytest.raises(ValueError, match=r"name='wu' is invalid: one of 'book', 'tian2004'"):
         ToothProperties.from_model("wu")
+    with pytest.raises(ValueError, match=r"clamp='root' is invalid here: the model 'tian2004' sets it"):
+        ToothProperties.from_model("tian2004", clamp="root")
 
 
 # --- against ISO 6336-1 -----------------------------------------------------------------------------
