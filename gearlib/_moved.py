@@ -15,7 +15,7 @@ import sys
 import types
 import warnings
 
-__all__ = ["MOVED", "install"]
+__all__ = ["MOVED", "MOVED_NAMES", "install"]
 
 #: Old module path -> new one.
 MOVED: dict[str, str] = {
@@ -32,6 +32,32 @@ MOVED: dict[str, str] = {
 }
 
 
+#: Old module path -> (the module that now holds them, names that 0.1 had there but its new home has not).
+MOVED_NAMES: dict[str, tuple[str, tuple[str, ...]]] = {
+    "gearlib.tooth_stiffness": ("gearlib.model.iso6336",
+                                ("ISO6336Stiffness", "iso6336_stiffness", "iso6336_single_pair_stiffness")),
+}
+
+
+class _OldPath(types.ModuleType):
+    """An old module path whose names went to two new homes: the module's own, and :data:`MOVED_NAMES`'."""
+
+    def __init__(self, name: str, home: types.ModuleType) -> None:
+        super().__init__(name, home.__doc__)
+        self._home = home
+
+    def __getattr__(self, attr: str) -> object:
+        target, names = MOVED_NAMES[self.__name__]
+        if attr in names:
+            warnings.warn(f"{self.__name__}.{attr} moved to {target}.{attr} (gearlib 0.2); the old path will be removed "
+                          "in gearlib 0.3. Import from gearlib.", DeprecationWarning, stacklevel=2)
+            return getattr(importlib.import_module(target), attr)
+        return getattr(self._home, attr)
+
+    def __dir__(self) -> list[str]:
+        return sorted(set(dir(self._home)) | set(MOVED_NAMES[self.__name__][1]))
+
+
 class _MovedModules(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     def find_spec(self, fullname: str, path: object = None, target: object = None) -> importlib.machinery.ModuleSpec | None:
         if fullname in MOVED:
@@ -42,7 +68,8 @@ class _MovedModules(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         new = MOVED[spec.name]
         warnings.warn(f"{spec.name} moved to {new} (gearlib 0.2); the old path will be removed in gearlib 0.3. "
                       "Import from gearlib, gearlib.figures or gearlib.widgets.", DeprecationWarning, stacklevel=2)
-        return importlib.import_module(new)
+        home = importlib.import_module(new)
+        return _OldPath(spec.name, home) if spec.name in MOVED_NAMES else home
 
     def exec_module(self, module: types.ModuleType) -> None:
         pass  # the module at its new home is already executed

@@ -102,6 +102,52 @@ def test_an_old_module_path_warns_and_is_the_module_at_its_new_home():
     assert friction_comparison is gearlib.friction_comparison
 
 
+@pytest.mark.parametrize("old", sorted(__import__("gearlib._moved", fromlist=["MOVED"]).MOVED))
+def test_every_old_module_path_warns_naming_its_new_home_and_keeps_its_names(old):
+    from gearlib._moved import MOVED, MOVED_NAMES
+
+    new = MOVED[old]
+    sys.modules.pop(old, None)
+    with pytest.warns(DeprecationWarning, match=f"{old} moved to {new} "):
+        module = importlib.import_module(old)
+    home = importlib.import_module(new)
+    for name in getattr(home, "__all__", ()):
+        assert getattr(module, name) is getattr(home, name), (old, name)
+    if old in MOVED_NAMES:  # names 0.1 had there that went elsewhere: each warns naming its new module
+        target, names = MOVED_NAMES[old]
+        for name in names:
+            with pytest.warns(DeprecationWarning, match=f"{old}.{name} moved to {target}.{name} "):
+                got = getattr(module, name)
+            assert got is getattr(importlib.import_module(target), name)
+        with pytest.raises(AttributeError):
+            module.no_such_name  # noqa: B018
+    else:
+        assert module is home
+
+
+def test_old_iso_names_import_from_the_old_tooth_stiffness_path():
+    sys.modules.pop("gearlib.tooth_stiffness", None)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        from gearlib.tooth_stiffness import ISO6336Stiffness, iso6336_single_pair_stiffness, iso6336_stiffness
+    messages = [str(w.message) for w in caught if w.category is DeprecationWarning]
+    assert messages[0].startswith("gearlib.tooth_stiffness moved to gearlib.model.tooth_stiffness ")
+    assert [m.split(" (")[0] for m in messages[1:]] == [
+        f"gearlib.tooth_stiffness.{n} moved to gearlib.model.iso6336.{n}"
+        for n in ("ISO6336Stiffness", "iso6336_single_pair_stiffness", "iso6336_stiffness")]
+    assert (ISO6336Stiffness, iso6336_stiffness, iso6336_single_pair_stiffness) == (
+        gearlib.ISO6336Stiffness, gearlib.iso6336_stiffness, gearlib.iso6336_single_pair_stiffness)
+
+
+def test_the_version_is_in_one_place():
+    import tomllib
+    from importlib.metadata import version
+
+    project = tomllib.loads((Path(gearlib.__file__).parents[1] / "pyproject.toml").read_text())["project"]
+    assert "version" not in project and "version" in project["dynamic"]
+    assert version("gearlib") == gearlib.__version__
+
+
 def _gearlib_imports(source: str) -> list[str]:
     source = "\n".join("pass" if line.startswith(("%", "!")) else line for line in source.splitlines())
     modules = []
