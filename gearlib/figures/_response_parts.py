@@ -87,6 +87,11 @@ def _case_title(result: Result) -> str:
     return "without friction (μ₀ = 0)" if mu0 == 0.0 else f"with friction (μ₀ = {mu0:g})"
 
 
+def _paper_case(results: Sequence[Result]) -> bool:
+    """Whether the paper's numbers belong beside these results: all of them of Table 1's pair."""
+    return all(r.params.is_paper_case for r in results)
+
+
 def _paper_value(case: str, dof: str) -> dict | None:
     return PAPER[f"{case}_friction"].get(dof)
 

@@ -40,6 +40,7 @@ from ._response_parts import (
     _panel_grid,
     _paper_band,
     _paper_handles,
+    _paper_case,
     _paper_value,
 )
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, new_axes, new_figure, styled
@@ -61,7 +62,7 @@ def time_response_figure(
     n_periods: int = 5,
     *,
     dofs: Sequence[str] = ("y_p", "x_p"),
-    paper: bool = True,
+    paper: bool | None = None,
     fig: Figure | None = None,
 ) -> Figure:
     """Paper Figs. 7 and 8: steady-state pinion accelerations without and with friction.
@@ -69,10 +70,12 @@ def time_response_figure(
     One column of panels over ``n_periods`` mesh periods: for each dof, without friction and then
     with it, the two sharing their vertical scale. Each panel notes the peak (and the paper's). With
     ``paper=True`` the paper's reported amplitudes are drawn as grey lines at +/- the value (dotted for
-    Y with friction, where the paper gives only a lower bound, "more than twice"). The widgets draw
+    Y with friction, where the paper gives only a lower bound, "more than twice"); the default, None,
+    draws them when both results are of the paper's pair (:attr:`GearParameters.is_paper_case`). The widgets draw
     both cases in one panel instead: :class:`gearlib.figures.response_views.TimeResponseView`.
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+    paper = _paper_case(cases) if paper is None else paper
     n_periods, dofs = _check_periods(n_periods), _check_dofs(dofs)
     fig, axes = _case_grid(fig, len(dofs))
     drawn: dict[bool, list[Axes]] = {}
@@ -244,7 +247,7 @@ def harmonic_bars_figure(
     with_: Result,
     *,
     orders: int = 3,
-    paper: bool = True,
+    paper: bool | None = None,
     n_periods: int = 20,
     dofs: Sequence[str] = ("y_p", "x_p"),
     fig: Figure | None = None,
@@ -253,9 +256,11 @@ def harmonic_bars_figure(
 
     Bars for this model without and with friction (exact harmonics from a :class:`SteadyState`, or
     the FFT of a :class:`TimeResponse`'s steady window) and, with ``paper=True``, the paper's values
-    (hatched, for the orders it reports). The legend is under the panels.
+    (hatched, for the orders it reports); the default, None, draws them when both results are of the
+    paper's pair (:attr:`GearParameters.is_paper_case`). The legend is under the panels.
     """
     cases = (_check_result(without, "without"), _check_result(with_, "with_"))
+    paper = _paper_case(cases) if paper is None else paper
     dofs, orders = _check_dofs(dofs), _check_orders(orders)
     gmf = cases[0].time_base.gmf_hz
     fig, axes = new_figure(len(dofs), 1, figsize=(FIGURE_WIDTH_IN, 2.7 * len(dofs) + (1.6 if paper else 1.0)),

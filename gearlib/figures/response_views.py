@@ -116,7 +116,7 @@ class TimeResponseView:
                 curve.set_data(t * MS, a)
                 curve.set_color(COLORS[case])
                 curve.set_linestyle(CASE_STYLES[case])
-                band = _paper_band(case, dof) if self.paper else None
+                band = _paper_band(case, dof) if self.paper and res.params.is_paper_case else None
                 for sign, line in ((1.0, upper), (-1.0, lower)):
                     line.set_visible(band is not None)
                     if band is not None:

@@ -64,7 +64,10 @@ from typing import Any, Literal
 
 from .involute import contact_path
 
-__all__ = ["GearParameters", "PARAMETER_NAMES", "parse_assignment"]
+__all__ = ["GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment"]
+
+#: The fields that make a pair the paper's: Table 1, its load, and the paper's stiffness per tooth pair.
+TABLE_1_FIELDS = ("z_p", "z_g", "r_p", "r_g", "m_p", "m_g", "n_p_rpm", "alpha_deg", "h_a", "T_p", "T_g", "k_pair")
 
 DampingForm = Literal["equivalent-mass", "as-printed"]
 FrictionTorqueSign = Literal["dissipative", "as-printed"]
@@ -199,6 +202,14 @@ class GearParameters:
         """
         return self.friction_sign_width == 0.0 and self.sliding_velocity_source == "nominal"
 
+    @property
+    def is_paper_case(self) -> bool:
+        """True when the pair and its operating point are Table 1's (:data:`TABLE_1_FIELDS` at their
+        defaults): only then do the paper's reported numbers belong beside this model's (the figures
+        draw them only then). The book's assumptions (bearings, damping) and the friction variants may
+        differ."""
+        return all(getattr(self, name) == _DEFAULTS[name] for name in TABLE_1_FIELDS)
+
     def replace(self, **changes: Any) -> "GearParameters":
         """Return a copy with some fields changed (validated like the original)."""
         return replace(self, **changes)
@@ -206,6 +217,17 @@ class GearParameters:
     def as_dict(self) -> dict[str, Any]:
         """Field name -> value, in declaration order (the CLI's and the JSON's names)."""
         return asdict(self)
+
+
+def check_plausible(name: str, value: object, lo: float, hi: float, unit: str, hint: str) -> None:
+    """Raise ValueError unless ``value`` is a number in [lo, hi] ``unit``: the plausibility range of a
+    physical input, whose message names the unit expected and an example (``hint``), so that a unit
+    slip (mm for m, GPa for Pa) is caught where it is made."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(float(value)):
+        raise ValueError(f"{name}={value!r} is invalid: a number in {unit}, valid range [{lo:g}, {hi:g}] {unit}")
+    if not lo <= float(value) <= hi:
+        raise ValueError(f"{name}={value!r} is out of range: valid range is [{lo:g}, {hi:g}] {unit} "
+                         f"(SI units: {hint})")
 
 
 def _check_number(name: str, value: Any, spec: dict[str, Any]) -> None:
@@ -224,33 +246,34 @@ def _check_number(name: str, value: Any, spec: dict[str, Any]) -> None:
 def _range_text(spec: dict[str, Any]) -> str:
     lo_bracket = "[" if spec["closed_lo"] else "("
     hi = "inf" if math.isinf(spec["hi"]) else f"{spec['hi']:g}"
-    return f"{lo_bracket}{spec['lo']:g}, {hi})"
+    unit = f" {spec['unit']} (SI)" if spec.get("unit") else ""
+    return f"{lo_bracket}{spec['lo']:g}, {hi}){unit}"
 
 
 # Valid ranges. Upper bounds only where physics or the model's assumptions require one.
 _SPECS: dict[str, dict[str, Any]] = {
     "z_p": {"type": int, **_positive(5, 1000, closed_lo=True)},
     "z_g": {"type": int, **_positive(5, 1000, closed_lo=True)},
-    "r_p": {"type": float, **_positive(0.0, 10.0)},
-    "r_g": {"type": float, **_positive(0.0, 10.0)},
-    "m_p": {"type": float, **_positive()},
-    "m_g": {"type": float, **_positive()},
-    "n_p_rpm": {"type": float, **_positive(0.0, 1.0e5)},
-    "alpha_deg": {"type": float, **_positive(5.0, 45.0, closed_lo=True)},
-    "h_a": {"type": float, **_positive()},
-    "T_p": {"type": float, **_positive()},
-    "T_g": {"type": float, **_positive()},
-    "k_fb": {"type": float, **_positive(0.0, closed_lo=True)},
-    "k_pair": {"type": float, **_positive()},
+    "r_p": {"type": float, "unit": "m", **_positive(0.0, 10.0)},
+    "r_g": {"type": float, "unit": "m", **_positive(0.0, 10.0)},
+    "m_p": {"type": float, "unit": "kg", **_positive()},
+    "m_g": {"type": float, "unit": "kg", **_positive()},
+    "n_p_rpm": {"type": float, "unit": "rev/min", **_positive(0.0, 1.0e5)},
+    "alpha_deg": {"type": float, "unit": "deg", **_positive(5.0, 45.0, closed_lo=True)},
+    "h_a": {"type": float, "unit": "m", **_positive()},
+    "T_p": {"type": float, "unit": "N m", **_positive(0.0, 1.0e6)},
+    "T_g": {"type": float, "unit": "N m", **_positive(0.0, 1.0e6)},
+    "k_fb": {"type": float, "unit": "N m s/rad", **_positive(0.0, closed_lo=True)},
+    "k_pair": {"type": float, "unit": "N/m", **_positive()},
     "zeta_mesh": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
     "damping_form": {"choices": ("equivalent-mass", "as-printed")},
-    "k_bx": {"type": float, **_positive()},
-    "k_by": {"type": float, **_positive()},
+    "k_bx": {"type": float, "unit": "N/m", **_positive()},
+    "k_by": {"type": float, "unit": "N/m", **_positive()},
     "zeta_bearing": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
     "mu0": {"type": float, **_positive(0.0, 1.0, closed_lo=True)},
     "friction_torque_sign": {"choices": ("dissipative", "as-printed")},
     "friction_load_sharing": {"choices": ("equal", "full-load", "single-pair")},
-    "friction_sign_width": {"type": float, **_positive(0.0, 100.0, closed_lo=True)},
+    "friction_sign_width": {"type": float, "unit": "m/s", **_positive(0.0, 100.0, closed_lo=True)},
     "sliding_velocity_source": {"choices": ("nominal", "actual")},
     "friction_arm_scale": {"type": float, **_positive(0.0, 1.0e4, closed_lo=True)},
     "mesh_force_form": {"choices": ("shared", "per-pair-sum")},
@@ -259,6 +282,7 @@ _SPECS: dict[str, dict[str, Any]] = {
 }
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))
+_DEFAULTS: dict[str, Any] = {f.name: f.default for f in fields(GearParameters)}
 
 
 def parse_assignment(text: str) -> tuple[str, Any]:

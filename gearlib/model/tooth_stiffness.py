@@ -123,7 +123,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
 from .mesh import N_PAIRS, contact_positions
-from .parameters import GearParameters
+from .parameters import GearParameters, check_plausible
 
 __all__ = [
     "ToothProperties",
@@ -180,11 +180,11 @@ class ToothProperties:
     Attributes
     ----------
     face_width : float
-        Face width b, m. Default 10 mm: a round number, *not* the paper's (which gives none). Every
+        Face width b, m, valid [1e-4, 1] (16 mm is 16e-3). Default 10 mm: a round number, *not* the paper's (which gives none). Every
         stiffness term of this module is proportional to b, so a caller can scale the results to any
         face width, e.g. to reproduce the paper's ``k_pair``.
     youngs_modulus : float
-        E, Pa. Default 2.068e11 (steel, the value of Tian 2004 and Wu et al. 2008).
+        E, Pa, valid [1e9, 1e12] (a value in GPa is refused). Default 2.068e11 (steel, the value of Tian 2004 and Wu et al. 2008).
     poisson_ratio : float
         nu, valid [0, 0.5). Default 0.3 (steel).
     dedendum_coefficient : float
@@ -227,8 +227,8 @@ class ToothProperties:
             raise ValueError(f"clamp={self.clamp!r} is invalid: one of {', '.join(map(repr, CLAMPS))}")
         if not isinstance(self.fillet_foundation, bool):
             raise ValueError(f"fillet_foundation={self.fillet_foundation!r} is invalid: True or False")
-        _check("face_width", self.face_width, 0.0, math.inf)
-        _check("youngs_modulus", self.youngs_modulus, 0.0, math.inf)
+        check_plausible("face_width", self.face_width, 1e-4, 1.0, "m", "16e-3 for 16 mm")
+        check_plausible("youngs_modulus", self.youngs_modulus, 1e9, 1e12, "Pa", "206.8e9 for steel, not 206.8 (GPa)")
         _check("poisson_ratio", self.poisson_ratio, 0.0, 0.5, closed_lo=True)
         _check("dedendum_coefficient", self.dedendum_coefficient, 0.0, math.inf)
         _check("root_fillet_coefficient", self.root_fillet_coefficient, 0.0, math.inf, closed_lo=True)
