@@ -62,7 +62,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 EXPORTS: dict[str, tuple[str, ...]] = {
     ".paper": ("PAPER", "PAPER_FIGURES", "PRINTED_CONTACT_RATIO", "PAPER_FREQUENCIES_HZ", "FRICTION_PEAK_FACTOR"),
     # the model
-    ".model.parameters": ("GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment"),
+    ".model.parameters": ("GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment", "parameters_of",
+                          "takes_model"),
     ".model.design": ("Material", "STEEL", "GearDesign", "gear_pair_from_design", "paper_parameters", "ASSUMED_INPUTS",
                       "STIFFNESS_REFERENCES"),
     ".model.involute": ("contact_path",),

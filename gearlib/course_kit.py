@@ -37,7 +37,7 @@ from matplotlib.figure import Figure
 
 from .figures._style import figure_legend, styled
 from .model.geometry import gear_geometry
-from .model.parameters import GearParameters
+from .model.parameters import GearParameters, takes_model
 from .solvers.simulation import TimeResponse, simulate
 from .studies.comparison import FrictionComparison, friction_comparison
 from .studies.modal_studies import MeanSystemResponse, mean_system_response
@@ -272,6 +272,7 @@ def _check_layout(layout: str) -> None:
         raise ValueError(f"layout={layout!r} is invalid: valid layouts are {', '.join(LAYOUTS)}")
 
 
+@takes_model(arg="params")
 def draw_paper_figure(number: str, params: GearParameters | None = None, layout: str = "book") -> Figure:
     """The book's version of the paper's figure ``number`` ("1", "2", "3a", ... "11"), laid out for
     the book's column or a slide (``layout``, one of :data:`LAYOUTS`)."""
@@ -281,6 +282,7 @@ def draw_paper_figure(number: str, params: GearParameters | None = None, layout:
     return _draw(_BY_NUMBER[number], _Studies(GearParameters() if params is None else params), layout)
 
 
+@takes_model(arg="params")
 def write_paper_figures(out_dir: str | Path, fmt: str = "svg", params: GearParameters | None = None,
                         layout: str = "book") -> list[Path]:
     """Write every figure of :data:`PAPER_FIGURE_SET` into ``out_dir`` (created if missing) as ``fmt``.

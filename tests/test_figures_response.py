@@ -266,8 +266,10 @@ def test_harmonic_bars_figure(steady, runs, slow_steady):
         for c, run in zip(ax.containers, runs):
             window = run.acceleration[DOF_NAMES.index(dof)][-129:-1]
             np.testing.assert_allclose(bar_heights(c), dft_amplitudes(window, [8, 16, 24]), rtol=1e-9, atol=1e-9)
+    # Another speed is not the paper's pair: by default no paper bars.
+    assert all(len(ax.containers) == 2 for ax in harmonic_bars_figure(*slow_steady).axes)
     # Five orders: the paper reports three, so its bars 4 and 5 are empty (zero height, no label).
-    fig = harmonic_bars_figure(*slow_steady, orders=5)
+    fig = harmonic_bars_figure(*slow_steady, orders=5, paper=True)
     assert len(fig.axes) == 2
     for ax, dof in zip(fig.axes, ("y_p", "x_p")):
         np.testing.assert_array_equal(bar_heights(ax.containers[1]), slow_steady[1].harmonic_amplitudes(dof, 5))

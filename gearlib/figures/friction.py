@@ -26,7 +26,7 @@ from ..model.friction import (
 )
 from ..model.geometry import gear_geometry
 from ..model.mesh import contact_positions, mesh_segments, static_mesh_load, switching_times
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.system import as_system, friction_power
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, fixed_margin_figure, new_axes, new_figure, styled
 
@@ -110,6 +110,7 @@ def _pair_handles() -> list[Any]:
     return [Line2D([], [], color=PAIR_COLORS[i], label=f"pair {i}", **PAIR_STYLES[i]) for i in range(2)]
 
 
+@takes_model
 @styled
 def friction_arms_figure(p: GearParameters, n_periods: float = 1.0, ax: Axes | None = None) -> Figure:
     """Friction arms rho_p,i and rho_g,i of the two tracked pairs over ``n_periods`` mesh periods, mm.
@@ -142,6 +143,7 @@ def friction_arms_figure(p: GearParameters, n_periods: float = 1.0, ax: Axes | N
     return fig  # type: ignore[return-value]
 
 
+@takes_model
 @styled
 def sliding_velocity_figure(p: GearParameters, n_periods: float = 1.0, fig: Figure | None = None) -> Figure:
     """Sliding velocity V_s,i (m/s, top) and the signed friction coefficient mu_i (bottom) of each pair."""
@@ -168,6 +170,7 @@ def sliding_velocity_figure(p: GearParameters, n_periods: float = 1.0, fig: Figu
     return fig
 
 
+@takes_model
 @styled
 def friction_force_torque_figure(
     p: GearParameters, n_periods: float = 1.0, mesh_force: float | None = None, fig: Figure | None = None
@@ -199,6 +202,7 @@ def friction_force_torque_figure(
     return fig
 
 
+@takes_model
 @styled
 def friction_power_figure(
     p: GearParameters, n_periods: float = 1.0, mesh_force: float | None = None, ax: Axes | None = None
@@ -235,6 +239,7 @@ _SUMMARY_FIGSIZE = (FIGURE_WIDTH_IN, 4.8)
 _SUMMARY_MARGINS = {"left_in": 1.14, "right_in": 0.22, "bottom_in": 0.62, "top_in": 0.36, "hspace": 0.1}
 
 
+@takes_model
 @styled
 def friction_summary_figure(p: GearParameters, n_periods: float = 1.0, mesh_force: float | None = None) -> Figure:
     """Friction force (top, N) and friction power for ``p.friction_torque_sign`` (bottom, W): the widget's view.

@@ -21,7 +21,7 @@ from ..model.geometry import gear_geometry
 from ..model.mesh import contact_positions
 from ..model.friction import friction_arms
 from ..paper import PAPER
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ._style import COLORS, FIGURE_WIDTH_IN, figure_legend, new_axes, new_figure, styled
 
 __all__ = ["parameter_table", "geometry_table", "meshing_schematic"]
@@ -33,6 +33,7 @@ def _row(*cells: str) -> str:
     return "| " + " | ".join(cells) + " |"
 
 
+@takes_model
 def parameter_table(p: GearParameters) -> str:
     """Table 1 of the paper as a Markdown table, from the parameter set ``p``.
 
@@ -66,6 +67,7 @@ def parameter_table(p: GearParameters) -> str:
     return "\n".join(lines)
 
 
+@takes_model
 def geometry_table(p: GearParameters) -> str:
     """Derived geometry and kinematics of ``p`` as a Markdown table (lengths in mm)."""
     g = gear_geometry(p)
@@ -177,6 +179,7 @@ def _legend_handles() -> list[Line2D]:
             Line2D([], [], color=COLORS["with"], marker="o", ls="none", ms=7, label="contact point")]
 
 
+@takes_model
 @styled
 def meshing_schematic(
     p: GearParameters,

@@ -20,7 +20,7 @@ from matplotlib.patches import Arc, Circle, FancyArrowPatch, Polygon
 from numpy.typing import ArrayLike
 
 from ..model.geometry import gear_geometry
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ._style import COLORS, FIGURE_WIDTH_IN, new_axes, styled
 
 __all__ = ["six_dof_schematic"]
@@ -215,6 +215,7 @@ def _draw_coordinates(ax: Axes, d: _Drawing) -> None:
     _rotation_arrow(ax, O_g, 0.55, 300.0, -60.0, "$\\theta_g,\\ T_g$", color=COLORS["gear"], label_radius=0.32)
 
 
+@takes_model
 @styled
 def six_dof_schematic(ax: Axes | None = None, p: GearParameters | None = None) -> Figure:
     """Draw the 6-DOF spur-gear model (the paper's Fig. 4) with the book's sign conventions.

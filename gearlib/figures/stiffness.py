@@ -8,12 +8,13 @@ from matplotlib.figure import Figure
 
 from ..model.geometry import gear_geometry
 from ..model.mesh import mean_mesh_stiffness, mesh_segments, mesh_stiffness, switching_times
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, figure_legend, new_axes, styled
 
 __all__ = ["mesh_stiffness_figure"]
 
 
+@takes_model
 @styled
 def mesh_stiffness_figure(p: GearParameters, n_periods: int = 3, ax: Axes | None = None) -> Figure:
     """Mesh stiffness K_m(t) over ``n_periods`` mesh periods (the paper's Fig. 2).

@@ -40,7 +40,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
 from .mesh import contact_positions
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 
 __all__ = [
     "FrictionFactors",
@@ -54,6 +54,7 @@ __all__ = [
 ]
 
 
+@takes_model
 def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Friction arms rho_p,i and rho_g,i = N1N2 - rho_p,i of the two tooth pairs, m.
 
@@ -64,6 +65,7 @@ def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64],
     return rho_p, gear_geometry(p).n1n2 - rho_p
 
 
+@takes_model
 def sliding_velocity(
     t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None
 ) -> NDArray[np.float64]:
@@ -89,6 +91,7 @@ def sliding_velocity(
     return np.where(in_contact, rho_p * np.asarray(w_p) - rho_g * np.asarray(w_g), np.nan)
 
 
+@takes_model
 def friction_coefficients(
     t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None
 ) -> NDArray[np.float64]:
@@ -119,6 +122,7 @@ class FrictionFactors:
     arm_g: NDArray[np.float64]
 
 
+@takes_model
 def friction_factors(
     t: ArrayLike, p: GearParameters, angular_velocities: tuple[ArrayLike, ArrayLike] | None = None,
     shares: ArrayLike | None = None,
@@ -157,11 +161,13 @@ def friction_factors(
     )
 
 
+@takes_model
 def friction_force(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Total friction force F_f = sum(mu_i N_i) on the pinion, along x, N (Eq. 9 summed over pairs)."""
     return friction_factors(t, p).mu * np.asarray(mesh_force, dtype=float)
 
 
+@takes_model
 def friction_torques(
     t: ArrayLike, mesh_force: ArrayLike, p: GearParameters
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -175,6 +181,7 @@ def friction_torques(
     return f.arm_p * n, f.arm_g * n
 
 
+@takes_model
 def gear_torque_sign(p: GearParameters) -> float:
     """+1 for the derived, dissipative sign of T_fg in the gear's equation, -1 for the printed Eq. (14)."""
     return 1.0 if p.friction_torque_sign == "dissipative" else -1.0

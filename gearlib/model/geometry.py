@@ -23,12 +23,13 @@ from functools import lru_cache
 
 from .involute import contact_path
 from ..paper import PRINTED_CONTACT_RATIO
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 
 __all__ = ["Geometry", "TimeBase", "gear_geometry", "contact_path_of", "contact_ratio_of", "valid_addendum_range",
            "PRINTED_CONTACT_RATIO"]
 
 
+@takes_model
 def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
     """Arms at the ends of the path of contact and the contact ratio of ``p`` (:func:`gearlib.model.involute.contact_path`).
 
@@ -41,6 +42,7 @@ def contact_path_of(p: GearParameters) -> tuple[float, float, float]:
     return contact_path(p.z_p, p.r_p, p.r_g, p.alpha_deg, p.h_a)
 
 
+@takes_model
 def valid_addendum_range(p: GearParameters) -> tuple[float, float]:
     """The addenda h_a (m) for which the model holds with ``p``'s other dimensions: the open interval
     where 1 < contact ratio < 2 and the tip circles stay inside the tangent points N1N2.
@@ -59,6 +61,7 @@ def valid_addendum_range(p: GearParameters) -> tuple[float, float]:
     return lo, hi
 
 
+@takes_model
 def contact_ratio_of(p: GearParameters) -> float:
     """Contact ratio from the geometry (path of contact / base pitch)."""
     return contact_path_of(p)[2]
@@ -143,6 +146,7 @@ class Geometry:
                         z_p=self.z_p)
 
 
+@takes_model
 @lru_cache(maxsize=256)
 def gear_geometry(p: GearParameters) -> Geometry:
     """Compute the :class:`Geometry` of a parameter set (cached: parameters are immutable)."""

@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .geometry import gear_geometry
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 from .tooth_stiffness import ToothProperties
 
 __all__ = ["ISO6336Stiffness", "iso6336_stiffness", "iso6336_single_pair_stiffness"]
@@ -92,6 +92,7 @@ class ISO6336Stiffness:
         return 1e9 * self.face_width * self.material_factor
 
 
+@takes_model
 def iso6336_stiffness(p: GearParameters, tooth: ToothProperties = ToothProperties()) -> ISO6336Stiffness:
     """ISO 6336-1 method B single stiffness of the pair (spur gears, zero profile shift).
 
@@ -119,6 +120,7 @@ def iso6336_stiffness(p: GearParameters, tooth: ToothProperties = ToothPropertie
     )
 
 
+@takes_model
 def iso6336_single_pair_stiffness(p: GearParameters, tooth: ToothProperties = ToothProperties()) -> float:
     """ISO 6336-1 single stiffness of one tooth pair, c' b, N/m (see :func:`iso6336_stiffness`)."""
     return iso6336_stiffness(p, tooth).single_pair

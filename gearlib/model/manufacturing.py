@@ -62,7 +62,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
 from .mesh import contact_positions
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 
 __all__ = ["IsoTolerances", "iso1328_tolerances", "ManufacturingErrors", "manufacturing_errors", "no_errors",
            "ERROR_BASIS_NAMES", "error_basis", "error_amplitudes", "static_transmission_error", "hunting_period",
@@ -156,6 +156,7 @@ class ManufacturingErrors:
                                    self.pinion_phase, self.gear_phase)
 
 
+@takes_model
 def no_errors(p: GearParameters, n_realisations: int = 1) -> ManufacturingErrors:
     """A perfect gear pair (all errors zero)."""
     R = int(n_realisations)
@@ -163,6 +164,7 @@ def no_errors(p: GearParameters, n_realisations: int = 1) -> ManufacturingErrors
     return ManufacturingErrors(np.zeros((R, p.z_p)), np.zeros((R, p.z_g)), z, z.copy(), z.copy(), z.copy())
 
 
+@takes_model
 def manufacturing_errors(p: GearParameters, grade: int, n_realisations: int = 1, seed: int = 0) -> ManufacturingErrors:
     """Random errors of ``n_realisations`` healthy gear pairs made to ISO 1328 ``grade`` (module docstring).
 
@@ -185,6 +187,7 @@ def manufacturing_errors(p: GearParameters, grade: int, n_realisations: int = 1,
     return ManufacturingErrors(**out)
 
 
+@takes_model
 def hunting_period(p: GearParameters) -> int:
     """Mesh periods after which the same pinion and gear teeth meet again: z_p z_g / gcd(z_p, z_g)."""
     return p.z_p * p.z_g // math.gcd(p.z_p, p.z_g)
@@ -202,6 +205,7 @@ def _shares(tau: NDArray[np.float64], p: GearParameters) -> NDArray[np.float64]:
     return in_contact / in_contact.sum(axis=0)
 
 
+@takes_model
 def error_basis(p: GearParameters, tau: ArrayLike) -> NDArray[np.float64]:
     """The shapes :data:`ERROR_BASIS_NAMES` at local times ``tau`` (s, in [0, T)), shape (6, n_tau)."""
     tau = np.atleast_1d(np.asarray(tau, dtype=float))
@@ -210,6 +214,7 @@ def error_basis(p: GearParameters, tau: ArrayLike) -> NDArray[np.float64]:
                                              np.sin(w_g * tau)]))
 
 
+@takes_model
 def error_amplitudes(p: GearParameters, errors: ManufacturingErrors, periods: ArrayLike) -> NDArray[np.float64]:
     """Amplitudes of the shapes of :func:`error_basis` in mesh ``periods`` j, shape (n_periods, 6, R): the
     error in period j is e(j T + tau) = sum_b amplitudes[j, b] basis[b](tau)."""
@@ -227,6 +232,7 @@ def error_amplitudes(p: GearParameters, errors: ManufacturingErrors, periods: Ar
     return np.stack(out, axis=0).transpose(2, 0, 1)
 
 
+@takes_model
 def static_transmission_error(t: ArrayLike, p: GearParameters, errors: ManufacturingErrors) -> NDArray[np.float64]:
     """The error e(t) the mesh lacks at times ``t`` (s), m, shape (R, n_t), from its definition: the mean
     of the pairs' pitch errors over the pairs in contact, plus both eccentricities."""

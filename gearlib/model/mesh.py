@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 
 __all__ = [
     "MeshSegment",
@@ -42,6 +42,7 @@ __all__ = [
 N_PAIRS = 2
 
 
+@takes_model
 def contact_positions(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Pinion arms of the tooth pairs and whether each pair is in contact.
 
@@ -71,11 +72,13 @@ def contact_positions(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float
     return rho_p, in_contact
 
 
+@takes_model
 def pairs_in_contact(t: ArrayLike, p: GearParameters) -> NDArray[np.int_]:
     """Number of tooth pairs in contact (1 or 2) at time ``t`` (s)."""
     return contact_positions(t, p)[1].sum(axis=0)
 
 
+@takes_model
 def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2); n(t)^2 k_pair
     for ``mesh_force_form="per-pair-sum"`` (every pair carrying K_m delta: Eq. 8 read literally)."""
@@ -83,12 +86,14 @@ def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     return (n * n if p.mesh_force_form == "per-pair-sum" else n) * p.k_pair
 
 
+@takes_model
 def static_mesh_load(p: GearParameters) -> float:
     """The mesh force of static equilibrium, N = T_g / r_bg, N (the load torque through the gear's base
     radius; the reference load of the friction figures)."""
     return p.T_g / gear_geometry(p).r_bg
 
 
+@takes_model
 def mean_mesh_stiffness(p: GearParameters) -> float:
     """Time average of K_m over a mesh period, eps k_pair, N/m (the linear model's stiffness);
     (3 eps - 2) k_pair for ``mesh_force_form="per-pair-sum"`` (k_pair for 2 - eps, 4 k_pair for eps - 1)."""
@@ -96,6 +101,7 @@ def mean_mesh_stiffness(p: GearParameters) -> float:
     return (3.0 * eps - 2.0 if p.mesh_force_form == "per-pair-sum" else eps) * p.k_pair
 
 
+@takes_model
 def mesh_damping_coefficient(k_mesh: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Mesh damping C_m for a given mesh stiffness, N s/m.
 
@@ -108,11 +114,13 @@ def mesh_damping_coefficient(k_mesh: ArrayLike, p: GearParameters) -> NDArray[np
     return 2.0 * p.zeta_mesh * np.sqrt(np.asarray(k_mesh, dtype=float) * mass)
 
 
+@takes_model
 def mesh_damping(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Mesh damping C_m(t), N s/m, following the stiffness wave."""
     return mesh_damping_coefficient(mesh_stiffness(t, p), p)
 
 
+@takes_model
 def zero_sliding_arm(p: GearParameters) -> float:
     """The pinion arm where the sliding velocity vanishes and friction changes sign, m: the pitch point
     r_p sin(alpha); elsewhere if ``sliding_pinion_speed_scale`` is not 1 (kappa rho omega_p = rho_g omega_g)."""
@@ -134,6 +142,7 @@ def _pitch_phases(p: GearParameters) -> list[float]:
     return phases
 
 
+@takes_model
 def pitch_point_times(p: GearParameters) -> NDArray[np.float64]:
     """Times in the first mesh period [0, T), s, at which a pair in contact passes the pitch point
     (where its sliding velocity, hence its friction, changes sign)."""
@@ -168,6 +177,7 @@ class MeshSegment:
         return 0.5 * (self.t_start + self.t_end)
 
 
+@takes_model
 @lru_cache(maxsize=256)
 def mesh_segments(p: GearParameters) -> tuple[MeshSegment, ...]:
     """Split the first mesh period at every switching instant (computed once per parameter set)."""
@@ -181,6 +191,7 @@ def mesh_segments(p: GearParameters) -> tuple[MeshSegment, ...]:
     return tuple(segs)
 
 
+@takes_model
 def switching_times(p: GearParameters, t_end: float, t_start: float = 0.0) -> NDArray[np.float64]:
     """All switching instants in [t_start, t_end], s, including both ends.
 
@@ -196,6 +207,7 @@ def switching_times(p: GearParameters, t_end: float, t_start: float = 0.0) -> ND
     return np.concatenate(([t_start], inner, [t_end]))
 
 
+@takes_model
 def period_average(fn: Callable[[NDArray[np.float64]], ArrayLike], p: GearParameters, gauss_points: int) -> float:
     """Time average over one mesh period of ``fn(t)`` (vectorised over t, s) that is smooth on each mesh
     segment: ``gauss_points`` Gauss-Legendre points per segment (exact for a polynomial of degree

@@ -57,14 +57,18 @@ paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sl
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 import numbers
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, fields, replace
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
 
 from .involute import contact_path
 
-__all__ = ["GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment"]
+__all__ = ["GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment", "parameters_of",
+           "takes_model"]
 
 #: The fields that make a pair the paper's: Table 1, its load, and the paper's stiffness per tooth pair.
 TABLE_1_FIELDS = ("z_p", "z_g", "r_p", "r_g", "m_p", "m_g", "n_p_rpm", "alpha_deg", "h_a", "T_p", "T_g", "k_pair")
@@ -311,3 +315,43 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     if spec["type"] is int and number.is_integer():
         return name, int(number)
     return name, number
+
+
+def parameters_of(model: Any, name: str = "p") -> GearParameters:
+    """The :class:`GearParameters` of ``model``: the parameters themselves, or those a built model carries
+    (a :class:`~gearlib.model.system.GearSystem`, or any result with ``.params``). Anything else is a
+    ``TypeError`` naming the argument ``name`` and what it accepts."""
+    if isinstance(model, GearParameters):
+        return model
+    params = getattr(model, "params", None)
+    if isinstance(params, GearParameters):
+        return params
+    raise TypeError(f"{name} must be GearParameters or a GearSystem (gearlib.gear_system(p)), not "
+                    f"{type(model).__name__}")
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def takes_model(fn: F | None = None, *, arg: str = "p") -> Any:
+    """Let ``fn``'s argument ``arg`` (default ``p``) be given as :class:`GearParameters` or as a built
+    :class:`~gearlib.model.system.GearSystem`: the one convention of every public function that needs
+    the model. The function itself sees the parameters (their geometry is cached per parameter set:
+    :func:`gearlib.model.geometry.gear_geometry`). ``None`` passes through, for functions whose
+    argument defaults to the paper's case. Use as ``@takes_model`` or ``@takes_model(arg="base")``."""
+    if fn is None:
+        return lambda f: takes_model(f, arg=arg)
+    index = list(inspect.signature(fn).parameters).index(arg)
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        if len(args) > index:
+            given = args[index]
+            if given is not None and not isinstance(given, GearParameters):
+                args = (*args[:index], parameters_of(given, arg), *args[index + 1:])
+        elif kwargs.get(arg) is not None and not isinstance(kwargs[arg], GearParameters):
+            kwargs[arg] = parameters_of(kwargs[arg], arg)
+        return fn(*args, **kwargs)
+
+    wrapper.takes_model = True  # type: ignore[attr-defined]
+    return wrapper  # type: ignore[return-value]

@@ -52,7 +52,7 @@ from numpy.typing import ArrayLike, NDArray
 from .friction import friction_factors
 from .mesh import mesh_damping_coefficient, mesh_segments
 from .geometry import TimeBase
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 from .system import MeshCoefficients, gear_system
 
 __all__ = [
@@ -231,6 +231,7 @@ class RevolutionMesh:
         return RevolutionMesh(self.params, self.period_class, tuple(classes))
 
 
+@takes_model
 def coefficients_with_stiffness(p: GearParameters, tau: ArrayLike, k_mesh: ArrayLike) -> MeshCoefficients:
     """The paper's coefficients with a given mesh stiffness: C_m from K_m, friction of the paper's model.
 
@@ -244,6 +245,7 @@ def coefficients_with_stiffness(p: GearParameters, tau: ArrayLike, k_mesh: Array
     return MeshCoefficients(K_m=k, C_m=mesh_damping_coefficient(k, p), mu=ff.mu, a_p=ff.arm_p, a_g=ff.arm_g)
 
 
+@takes_model
 @lru_cache(maxsize=64)
 def paper_period_class(p: GearParameters) -> PeriodClass:
     """The paper's (healthy) mesh period as a class: :meth:`GearSystem.coefficients`, broken at
@@ -253,6 +255,7 @@ def paper_period_class(p: GearParameters) -> PeriodClass:
     return PeriodClass(gear_system(p).coefficients, tuple(s.t_start for s in segments[1:]), name="healthy")
 
 
+@takes_model
 def paper_revolution_mesh(p: GearParameters) -> RevolutionMesh:
     """The paper's mesh as a revolution: every period of the one class :func:`paper_period_class`."""
     return RevolutionMesh(p, (0,) * p.z_p, (paper_period_class(p),))

@@ -30,7 +30,7 @@ from .mesh import (
     period_average,
     static_mesh_load,
 )
-from .parameters import GearParameters
+from .parameters import GearParameters, takes_model
 
 __all__ = [
     "GearSystem", "SegmentMatrices", "MeshCoefficients", "gear_system", "bearing_damping", "model_constants",
@@ -38,6 +38,7 @@ __all__ = [
 ]
 
 
+@takes_model
 def bearing_damping(p: GearParameters) -> dict[str, float]:
     """Bearing damping c = 2 zeta_bearing sqrt(k_b m) per wheel and direction, N s/m."""
     z = p.zeta_bearing
@@ -49,6 +50,7 @@ def bearing_damping(p: GearParameters) -> dict[str, float]:
     }
 
 
+@takes_model
 def model_constants(p: GearParameters) -> dict[str, float]:
     """Value of every constant symbol of the derivation, by the symbol's name (SI units).
 
@@ -65,6 +67,7 @@ def model_constants(p: GearParameters) -> dict[str, float]:
     }
 
 
+@takes_model
 def parameter_values(p: GearParameters) -> tuple[float, ...]:
     """Numeric values of :attr:`SymbolicModel.parameters`, in the same order (from the symbols' names)."""
     constants = model_constants(p)
@@ -371,6 +374,7 @@ def _segment_matrices(sys_: GearSystem, reduced: bool) -> tuple[SegmentMatrices,
     return tuple(out)
 
 
+@takes_model
 @lru_cache(maxsize=64)
 def gear_system(p: GearParameters) -> GearSystem:
     """Build (once per parameter set) the numeric model used by every solver."""
@@ -401,6 +405,7 @@ def as_parameters(model: Model) -> GearParameters:
     return model if isinstance(model, GearParameters) else as_system(model).params
 
 
+@takes_model
 def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Power of the friction loads on the nominal rotation, W (<= 0 for the dissipative sign).
 
@@ -417,6 +422,7 @@ def friction_power(t: ArrayLike, mesh_force: ArrayLike, p: GearParameters) -> ND
     return np.broadcast_to(factor, np.broadcast(ff.arm_p, n).shape) * n
 
 
+@takes_model
 def mean_friction_power(p: GearParameters, mesh_force: float | None = None) -> float:
     """Time average of :func:`friction_power` over a mesh period at a constant mesh force, W.
 

@@ -123,7 +123,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .geometry import gear_geometry
 from .mesh import N_PAIRS, contact_positions
-from .parameters import GearParameters, check_plausible
+from .parameters import GearParameters, check_plausible, takes_model
 
 __all__ = [
     "ToothProperties",
@@ -427,6 +427,7 @@ def _tooth(z: int, r: float, r_b: float, r_a: float, alpha: float, tooth: ToothP
     )
 
 
+@takes_model
 @lru_cache(maxsize=256)
 def tooth_geometry(p: GearParameters, tooth: ToothProperties = ToothProperties()) -> PairToothGeometry:
     """Tooth geometry of both wheels (cached: both inputs are immutable).
@@ -469,6 +470,7 @@ def tooth_geometry(p: GearParameters, tooth: ToothProperties = ToothProperties()
     return PairToothGeometry(pinion=pinion, gear=gear)
 
 
+@takes_model
 def max_crack_depth(p: GearParameters, tooth: ToothProperties = ToothProperties(), angle_deg: float = 45.0) -> float:
     """Deepest crack the model allows on the pinion tooth, m: tip on the centreline, h_root / sin(angle)."""
     _check("angle_deg", angle_deg, 0.0, 90.0, closed_hi=True)
@@ -649,6 +651,7 @@ def _arms(rho_p: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDA
     return rho, g.n1n2 - rho
 
 
+@takes_model
 def tooth_compliances(
     rho_p: ArrayLike, p: GearParameters, tooth: ToothProperties = ToothProperties(), crack: Crack | None = None
 ) -> ToothCompliances:
@@ -703,6 +706,7 @@ def tooth_compliances(
     )
 
 
+@takes_model
 def pair_stiffness(
     rho_p: ArrayLike, p: GearParameters, tooth: ToothProperties = ToothProperties(), crack: Crack | None = None
 ) -> NDArray[np.float64]:
@@ -713,6 +717,7 @@ def pair_stiffness(
     return 1.0 / tooth_compliances(rho_p, p, tooth, crack).total
 
 
+@takes_model
 def cracked_pairs(t: ArrayLike, p: GearParameters) -> NDArray[np.bool_]:
     """Which tracked pair carries the cracked pinion tooth at time ``t`` (s), shape (2, *t.shape).
 
@@ -727,6 +732,7 @@ def cracked_pairs(t: ArrayLike, p: GearParameters) -> NDArray[np.bool_]:
     return np.mod(period - i, p.z_p) == 0  # pair i entered i mesh periods before the current one
 
 
+@takes_model
 def pair_stiffnesses(
     t: ArrayLike, p: GearParameters, tooth: ToothProperties = ToothProperties(), crack: Crack | None = None,
     cracked: ArrayLike | None = None,
@@ -753,6 +759,7 @@ def pair_stiffnesses(
     return k_pair, in_contact
 
 
+@takes_model
 def pe_mesh_stiffness(
     t: ArrayLike, p: GearParameters, tooth: ToothProperties = ToothProperties(), crack: Crack | None = None
 ) -> NDArray[np.float64]:

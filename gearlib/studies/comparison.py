@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.system import GearSystem, as_parameters
 from ..solvers.periodic import ParametricInstabilityError, periodic_steady_state
 from ..solvers.response import Response
@@ -27,6 +27,7 @@ __all__ = ["balance_load", "FrictionComparison", "friction_comparison", "Damping
            "DAMPING_FORMS", "SMOOTH_PANELS"]
 
 
+@takes_model
 def balance_load(p: GearParameters, reference: GearParameters) -> GearParameters:
     """``p`` with its load torque scaled with its motor torque as in ``reference``.
 

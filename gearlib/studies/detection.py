@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..model.manufacturing import GRADES, manufacturing_errors
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.system import Model, as_parameters
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
 from ..solvers.revolution import PropagatorCache, error_steady_state, revolution_steady_state
@@ -165,6 +165,7 @@ class DetectionStudy:
         return np.where(np.all(np.isnan(d), axis=-1), np.nan, np.nanmin(np.where(np.isnan(d), np.inf, d), axis=-1))
 
 
+@takes_model
 def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[str, ...],
                  tooth: ToothProperties | None = None) -> dict[str, float]:
     """sigma of the raw record's noise per signal: the RMS about the mean of the perfect, frictionless

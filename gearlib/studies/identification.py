@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..model.geometry import gear_geometry
 from ..solvers.modal import modal_analysis
 from ..paper import PAPER_FREQUENCIES_HZ
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.system import Model, as_parameters
 from .modal_studies import StiffnessScan, bearing_stiffness_scan, positive_stiffnesses
 
@@ -36,6 +36,7 @@ __all__ = [
 ]
 
 
+@takes_model
 def highest_mode_bound_hz(p: GearParameters) -> float:
     """Lower bound on the highest undamped natural frequency, for any bearing stiffness, Hz.
 
@@ -45,6 +46,7 @@ def highest_mode_bound_hz(p: GearParameters) -> float:
     return math.sqrt(g.contact_ratio * p.k_pair / g.equivalent_mass) / (2 * math.pi)
 
 
+@takes_model
 def eigenvalue_list_hz(p: GearParameters) -> NDArray[np.float64]:
     """Natural frequencies |lambda| / 2 pi of all state-space eigenvalues, ascending, Hz.
 
@@ -97,6 +99,7 @@ class BearingFit:
     k_by_range: tuple[float, float]
 
 
+@takes_model
 def fit_bearing_stiffness(
     p: GearParameters,
     targets_hz: tuple[float, float] = PAPER_FREQUENCIES_HZ,

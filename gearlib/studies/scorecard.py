@@ -19,7 +19,7 @@ from ..model.geometry import gear_geometry
 from .identification import DEFAULT_FIT_MODES, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
 from ..solvers.modal import modal_analysis
 from ..paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..solvers.response import Response
 from .comparison import friction_comparison
 from ..model.system import gear_system
@@ -126,6 +126,7 @@ _NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load
                    "sliding_pinion_speed_scale", "friction_direction")
 
 
+@takes_model
 def fitted_modes(p: GearParameters) -> tuple[int, ...]:
     """Mode numbers (1-based, by frequency) that ``p``'s bearing stiffness was identified from.
 
@@ -145,6 +146,7 @@ def fitted_modes(p: GearParameters) -> tuple[int, ...]:
     return modes if same else ()
 
 
+@takes_model
 def structurally_zero_dofs(p: GearParameters) -> tuple[str, ...]:
     """Degrees of freedom that no excitation reaches when friction is off, for any parameter values.
 
@@ -165,6 +167,7 @@ def structurally_zero_dofs(p: GearParameters) -> tuple[str, ...]:
                                                   or REDUCED_POSITION_NAMES.index(dof) not in reached))
 
 
+@takes_model
 def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None = None) -> list[ScoreRow]:
     """A row for every number the paper reports, computed from the model now (nothing stored)."""
     p = GearParameters() if p is None else p
@@ -257,6 +260,7 @@ def _shape_check(name: str, p: GearParameters) -> tuple[bool, str]:
                 f"{values[1]:+.3g} {unit} after, at the static mesh load {load:.0f} N)")
 
 
+@takes_model
 def figure_verdicts(p: GearParameters | None = None, rows: list[ScoreRow] | None = None) -> list[dict[str, Any]]:
     """Each entry of :data:`FIGURES` with its computed ``shape`` verdict (one of :data:`FIGURE_VERDICTS`)
     and the ``reason`` found.
@@ -300,6 +304,7 @@ def _response(result: Response) -> dict[str, Any]:
     }
 
 
+@takes_model
 def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
     """Everything ``python -m gearlib scorecard --json`` prints, as plain Python data.
 

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 from IPython.display import Image, display
 from matplotlib.figure import Figure
 
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 
 
 def show_figure(fig: Figure) -> None:
@@ -90,6 +90,7 @@ def controls_of(box: w.Box) -> list[w.ValueWidget]:
     return out
 
 
+@takes_model(arg="base")
 def parameter_widget(
     controls: dict[str, w.ValueWidget],
     draw: Callable[[GearParameters], Figure],

@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 from ..studies.cracked_tooth import cracked_mesh
 from .._lazy import deprecated_alias
 from ..figures.cracked_tooth import crack_difference_figure, sideband_figure
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..solvers.revolution import revolution_steady_states
 from ..model.tooth_stiffness import ToothProperties, max_crack_depth
 from ._base import RESTART_NOTE, show_figure, slider
@@ -18,6 +18,7 @@ from ._base import RESTART_NOTE, show_figure, slider
 __all__ = ["crack_widget"]
 
 
+@takes_model(arg="base")
 def crack_widget(base: GearParameters | None = None, tooth: ToothProperties | None = None) -> w.VBox:
     """Sliders for the crack depth (as a share of the crack model's limit) and ``mu0``; the figures are
     :func:`gearlib.figures.cracked_tooth.crack_difference_figure` and

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..figures.detection import INDICATOR_TITLES, IndicatorSpreadView
 from ..model.manufacturing import ManufacturingErrors, iso1328_tolerances, manufacturing_errors
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.tooth_stiffness import max_crack_depth
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
 from ..solvers.revolution import PropagatorCache, error_steady_state
@@ -33,6 +33,7 @@ def _with_perfect_gear(errors: ManufacturingErrors) -> ManufacturingErrors:
     return ManufacturingErrors(*(pad(getattr(errors, f.name)) for f in fields(ManufacturingErrors)))
 
 
+@takes_model(arg="base")
 def detection_widget(base: GearParameters | None = None, n_realisations: int = 60) -> w.VBox:
     """Sliders for the crack depth (mm), ``mu0``, the SNR (dB) and the ISO 1328 grade, and the indicator;
     the figure is :class:`gearlib.figures.detection.IndicatorSpreadView` of the pinion's Y and X,

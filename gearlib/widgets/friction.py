@@ -5,12 +5,13 @@ from __future__ import annotations
 import ipywidgets as w
 
 from ..figures.friction import friction_summary_figure
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ._base import SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["friction_widget"]
 
 
+@takes_model(arg="base")
 def friction_widget(base: GearParameters | None = None) -> w.VBox:
     """A slider for the friction coefficient ``mu0`` and a toggle for ``friction_torque_sign``.
 

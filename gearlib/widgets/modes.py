@@ -10,12 +10,13 @@ from matplotlib.figure import Figure
 from ..figures._style import FIGURE_WIDTH_IN
 from ..figures.modes import Quantity, frequency_response_figure, modal_table
 from ..studies.modal_studies import mean_system_response
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ._base import FROM_LOG10, SLIDER_STYLE, log10_slider, parameter_widget, slider
 
 __all__ = ["modes_widget"]
 
 
+@takes_model(arg="base")
 def modes_widget(base: GearParameters | None = None, quantity: Quantity = "acceleration") -> w.VBox:
     """Sliders for k_by, k_bx (log10 of N/m), zeta_mesh, zeta_bearing and a damping-form toggle.
 

@@ -27,7 +27,7 @@ from matplotlib.figure import Figure
 
 from ..figures.response import harmonic_bars_figure, message_figure
 from ..figures.response_views import SpectrumView, TimeResponseView
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..solvers.periodic import ParametricInstabilityError, SteadyState
 from ..studies.comparison import balance_load, friction_comparison
 from ._base import parameter_widget, slider
@@ -66,6 +66,7 @@ def _steady_pair_widget(
     return w.VBox([controls, status, message, out, note])
 
 
+@takes_model(arg="base")
 def time_response_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:
     """Sliders (mu0, speed, torque, mesh damping ratio) -> steady-state Y and X accelerations.
 
@@ -75,6 +76,7 @@ def time_response_widget(base: GearParameters | None = None, n_periods: int = 3)
     return _steady_pair_widget(TimeResponseView(n_periods).update, base)
 
 
+@takes_model(arg="base")
 def spectra_widget(base: GearParameters | None = None, orders: int = 6, bars: bool = False) -> w.VBox:
     """Sliders (mu0, speed, torque, mesh damping ratio) -> exact mesh-harmonic spectra, Y and X.
 

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.stiffness import mesh_stiffness_figure
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..model.geometry import valid_addendum_range
 from ._base import FROM_LOG10, FROM_MM, log10_slider, parameter_widget, slider
 
@@ -22,6 +22,7 @@ _FIGSIZE = (FIGURE_WIDTH_IN, 4.6)
 _MARGINS = {"left_in": 0.98, "right_in": 0.14, "bottom_in": 1.42, "top_in": 0.62}
 
 
+@takes_model(arg="base")
 def stiffness_widget(base: GearParameters | None = None, n_periods: int = 3) -> w.VBox:
     """Sliders for the addendum ``h_a`` (mm), the pair stiffness ``k_pair`` (log10 of N/m) and ``n_p_rpm``.
 

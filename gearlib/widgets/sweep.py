@@ -16,13 +16,14 @@ from matplotlib.figure import Figure
 
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.sweep import order_plot_figure
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..studies.sweep import resonance_speeds, speed_sweep
 from ._base import SLIDER_LAYOUT, SLIDER_STYLE, parameter_widget, slider
 
 __all__ = ["sweep_widget"]
 
 
+@takes_model(arg="base")
 def sweep_widget(
     base: GearParameters | None = None,
     n_speeds: int = 80,

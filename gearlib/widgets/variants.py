@@ -22,7 +22,7 @@ from matplotlib.figure import Figure
 from ..figures._style import FIGURE_WIDTH_IN, fixed_margin_figure, styled
 from ..figures.response import message_figure
 from ..figures.scorecard import variant_response_figure
-from ..model.parameters import GearParameters
+from ..model.parameters import GearParameters, takes_model
 from ..solvers.periodic import ParametricInstabilityError
 from ..studies.comparison import friction_comparison
 from ..studies.variants import VARIANTS
@@ -31,6 +31,7 @@ from ._base import RESTART_NOTE, SLIDER_LAYOUT, SLIDER_STYLE, show_figure, slide
 __all__ = ["linear_variants", "variant_widget"]
 
 
+@takes_model(arg="base")
 def linear_variants(base: GearParameters | None = None) -> list[str]:
     """Names of the variants the periodic solver can handle (piecewise-affine friction)."""
     base = GearParameters() if base is None else base
@@ -44,6 +45,7 @@ _MARGINS_IN = {"left_in": 1.14, "right_in": 0.22, "top_in": 0.35, "bottom_in": 1
 _FIGSIZE = (FIGURE_WIDTH_IN, _MARGINS_IN["top_in"] + 4 * _PANEL_IN + 3 * _GAP_IN + _MARGINS_IN["bottom_in"])
 
 
+@takes_model(arg="base")
 @styled
 def variant_figure(name: str, mu0: float, base: GearParameters | None = None) -> Figure:
     """The widget's figure for one variant and one mu0 (raises ValueError for bad input).
@@ -62,6 +64,7 @@ def variant_figure(name: str, mu0: float, base: GearParameters | None = None) ->
     return variant_response_figure(comparison.without, comparison.with_, title=f"variant: {name}", fig=fig)
 
 
+@takes_model(arg="base")
 def variant_widget(base: GearParameters | None = None) -> w.VBox:
     """Dropdown (linear friction-model variants) and a mu0 slider -> Y/X steady state and harmonics.
 
