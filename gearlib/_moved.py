@@ -14,8 +14,9 @@ import importlib.util
 import sys
 import types
 import warnings
+from collections.abc import Callable
 
-__all__ = ["MOVED", "MOVED_NAMES", "install"]
+__all__ = ["MOVED", "MOVED_NAMES", "install", "moved_attribute"]
 
 #: Old module path -> new one.
 MOVED: dict[str, str] = {
@@ -39,6 +40,20 @@ MOVED_NAMES: dict[str, tuple[str, tuple[str, ...]]] = {
 }
 
 
+def moved_attribute(module: str, names: dict[str, str], since: str = "0.2") -> Callable[[str], object]:
+    """A module ``__getattr__`` (PEP 562) for ``names`` that left ``module``: name -> its new module.
+    Each access warns (DeprecationWarning) naming the new place and returns the object from there."""
+
+    def __getattr__(attr: str) -> object:
+        if attr in names:
+            warnings.warn(f"{module}.{attr} moved to {names[attr]}.{attr} (gearlib {since}); the old path will be "
+                          "removed in gearlib 0.3. Import from gearlib.", DeprecationWarning, stacklevel=2)
+            return getattr(importlib.import_module(names[attr]), attr)
+        raise AttributeError(f"module {module!r} has no attribute {attr!r}")
+
+    return __getattr__
+
+
 class _OldPath(types.ModuleType):
     """An old module path whose names went to two new homes: the module's own, and :data:`MOVED_NAMES`'."""
 
@@ -49,9 +64,7 @@ class _OldPath(types.ModuleType):
     def __getattr__(self, attr: str) -> object:
         target, names = MOVED_NAMES[self.__name__]
         if attr in names:
-            warnings.warn(f"{self.__name__}.{attr} moved to {target}.{attr} (gearlib 0.2); the old path will be removed "
-                          "in gearlib 0.3. Import from gearlib.", DeprecationWarning, stacklevel=2)
-            return getattr(importlib.import_module(target), attr)
+            return moved_attribute(self.__name__, dict.fromkeys(names, target))(attr)
         return getattr(self._home, attr)
 
     def __dir__(self) -> list[str]:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import gearlib as gl
-from gearlib.solvers.revolution import error_steady_state
+from gearlib.solvers.error_response import error_steady_state
 
 P = gl.GearParameters()
 SMALL = gl.DetectionSettings(n_realisations=40, n_revolutions=5)

@@ -1,4 +1,4 @@
-"""The steady state of a mesh excited by manufacturing errors (gearlib.solvers.revolution.error_steady_state)."""
+"""The steady state of a mesh excited by manufacturing errors (gearlib.solvers.error_response.error_steady_state)."""
 
 import math
 
@@ -9,7 +9,7 @@ from scipy.integrate import solve_ivp
 import gearlib as gl
 from gearlib.model.manufacturing import error_amplitudes, error_basis, hunting_period, no_errors
 from gearlib.model.system import MeshCoefficients
-from gearlib.solvers.revolution import error_steady_state
+from gearlib.solvers.error_response import error_steady_state
 
 P = gl.GearParameters()
 

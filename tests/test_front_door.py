@@ -29,6 +29,12 @@ NOT_EXPORTED = {
     "gearlib.model.revolution_mesh.ONE_SIDED_OFFSET": "a numerical setting of the revolution solver",
     "gearlib.model.revolution_mesh.MIN_PIECE": "a numerical setting of the revolution mesh",
     "gearlib.solvers.response.DofAccess": "the results' mixin: the accessors are the results' methods",
+    "gearlib.solvers.period_maps.ClassMaps": "a step of the revolution solvers (one class's period maps)",
+    "gearlib.solvers.period_maps.SolverSettings": "the revolution solvers' quadrature settings, as one key",
+    "gearlib.solvers.period_maps.class_maps": "a step of the revolution solvers",
+    "gearlib.solvers.period_maps.check_settings": "a step of the revolution solvers",
+    "gearlib.solvers.period_maps.magnus_propagators": "a step of the revolution solvers",
+    "gearlib.solvers.period_maps.DEFAULT_MESH_HARMONICS": "a numerical setting of the revolution solver",
     "gearlib.solvers.modal.RESONANCE_TOLERANCE": "a numerical setting of the frequency response",
     "gearlib.solvers.modal.excited_states": "a step of the frequency response",
     "gearlib.studies.modal_studies.UNDAMPED_RATIO": "a numerical setting of the mean-system study",
@@ -137,6 +143,17 @@ def test_old_iso_names_import_from_the_old_tooth_stiffness_path():
         for n in ("ISO6336Stiffness", "iso6336_single_pair_stiffness", "iso6336_stiffness")]
     assert (ISO6336Stiffness, iso6336_stiffness, iso6336_single_pair_stiffness) == (
         gearlib.ISO6336Stiffness, gearlib.iso6336_stiffness, gearlib.iso6336_single_pair_stiffness)
+
+
+def test_names_split_out_of_the_revolution_solver_import_from_its_path_with_a_warning():
+    from gearlib.solvers import revolution
+
+    for name, target in revolution.MOVED_OUT.items():
+        with pytest.warns(DeprecationWarning, match=f"gearlib.solvers.revolution.{name} moved to {target}.{name} "):
+            got = getattr(revolution, name)
+        assert got is getattr(importlib.import_module(target), name) is getattr(gearlib, name)
+    with pytest.raises(AttributeError, match="has no attribute 'no_such'"):
+        revolution.no_such  # noqa: B018
 
 
 def test_the_version_is_in_one_place():

@@ -10,9 +10,9 @@ import pytest
 from gearlib import GearParameters, gear_geometry
 from gearlib.model.mesh import mean_mesh_stiffness, mesh_damping_coefficient
 from gearlib.solvers.periodic import ParametricInstabilityError, periodic_steady_state
+from gearlib.solvers.period_maps import PropagatorCache
 from gearlib.solvers.revolution import (
     PeriodClass,
-    PropagatorCache,
     RevolutionMesh,
     coefficients_with_stiffness,
     paper_period_class,

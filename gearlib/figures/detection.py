@@ -2,7 +2,7 @@
 detection probabilities and the smallest detectable crack against mu0.
 
 Each figure draws results computed elsewhere (:mod:`gearlib.studies.detection`,
-:func:`gearlib.solvers.revolution.error_steady_state`, :mod:`gearlib.solvers.diagnostics`).
+:func:`gearlib.solvers.error_response.error_steady_state`, :mod:`gearlib.solvers.diagnostics`).
 """
 
 from __future__ import annotations

@@ -38,7 +38,7 @@ Timing. Mesh period j starts when pinion tooth j (mod z_p) and gear tooth j (mod
 (pair 0); in double contact pair 1 is the teeth j - 1. With z_p = 58 and z_g = 47 (no common factor)
 the same two teeth meet again only after z_p z_g = 2726 mesh periods: the *hunting period*, 47 pinion
 and 58 gear revolutions, over which the excited response is periodic
-(:func:`gearlib.solvers.revolution.error_steady_state`).
+(:func:`gearlib.solvers.error_response.error_steady_state`).
 
 The gear's eccentricity turns with the gear's *teeth*, one tooth per mesh period: its angular speed is
 omega_p z_p / z_g here. (Table 1's radii give a speed ratio 0.016 % off the teeth ratio; the model's

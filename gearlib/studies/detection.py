@@ -5,7 +5,7 @@ healthy gears, which differ from each other through their manufacturing errors a
 noise. The study, for each friction coefficient:
 
 1. draws R healthy gear pairs of an ISO 1328 accuracy grade (:func:`gearlib.model.manufacturing.manufacturing_errors`)
-   and solves each one's steady state exactly (:func:`gearlib.solvers.revolution.error_steady_state`),
+   and solves each one's steady state exactly (:func:`gearlib.solvers.error_response.error_steady_state`),
    as the time-synchronous average over ``n_revolutions`` pinion revolutions;
 2. adds the measurement noise. White noise of standard deviation sigma on the raw record averages to
    white noise of sigma / sqrt(n_revolutions) on the average (the record is sampled synchronously),
@@ -35,7 +35,9 @@ from ..model.manufacturing import GRADES, manufacturing_errors
 from ..model.parameters import GearParameters, takes_model
 from ..model.system import Model, as_parameters
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
-from ..solvers.revolution import PropagatorCache, error_steady_state, revolution_steady_state
+from ..solvers.error_response import error_steady_state
+from ..solvers.period_maps import PropagatorCache
+from ..solvers.revolution import revolution_steady_state
 from ..model.tooth_stiffness import ToothProperties
 from .cracked_tooth import cracked_mesh
 
@@ -63,7 +65,7 @@ class DetectionSettings:
     n_realisations : healthy (and cracked) gear pairs drawn, >= 20.
     samples_per_period : samples per mesh period (the record's rate: that times the GMF; 16 x 1435 Hz =
         23 kHz, a common acquisition rate, up to 8 x GMF).
-    panels_per_period, gauss_points : the solver's quadrature (:func:`~gearlib.solvers.revolution.error_steady_state`);
+    panels_per_period, gauss_points : the solver's quadrature (:func:`~gearlib.solvers.error_response.error_steady_state`);
         coarser than its defaults, which they match to below 1e-6 of the signal (tested), far below
         the noise.
     seed : seed of the draws (errors and noise).

@@ -15,7 +15,8 @@ from ..model.manufacturing import ManufacturingErrors, iso1328_tolerances, manuf
 from ..model.parameters import GearParameters, takes_model
 from ..model.tooth_stiffness import max_crack_depth
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
-from ..solvers.revolution import PropagatorCache, error_steady_state
+from ..solvers.error_response import error_steady_state
+from ..solvers.period_maps import PropagatorCache
 from ..studies.cracked_tooth import cracked_mesh
 from ..studies.detection import SIGNAL_LABELS, DetectionSettings, noise_levels
 from ._base import RESTART_NOTE, show_figure, slider
