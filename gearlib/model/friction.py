@@ -81,6 +81,14 @@ def sliding_velocity(
 
     Returns an array of shape (2, *t.shape); NaN for a pair that is not in contact (it has no sliding
     velocity).
+
+    Examples
+    --------
+    Pair 0 enters at A (approach: negative), pair 1 is past the pitch point (recess: positive):
+
+    >>> from gearlib import GearParameters, sliding_velocity
+    >>> [round(float(v), 3) for v in sliding_velocity([0.0], GearParameters())[:, 0]]
+    [-1.25, 0.168]
     """
     g = gear_geometry(p)
     w_p, w_g = (g.omega_p, g.omega_g) if angular_velocities is None else angular_velocities

@@ -149,7 +149,15 @@ class Geometry:
 @takes_model
 @lru_cache(maxsize=256)
 def gear_geometry(p: GearParameters) -> Geometry:
-    """Compute the :class:`Geometry` of a parameter set (cached: parameters are immutable)."""
+    """Compute the :class:`Geometry` of a parameter set (cached: parameters are immutable).
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, gear_geometry
+    >>> g = gear_geometry(GearParameters())
+    >>> round(g.contact_ratio, 4), round(g.base_pitch * 1e3, 3)
+    (1.7814, 4.082)
+    """
     alpha = math.radians(p.alpha_deg)
     r_bp, r_bg = p.r_p * math.cos(alpha), p.r_g * math.cos(alpha)
     ac, fb, eps = contact_path_of(p)

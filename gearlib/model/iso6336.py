@@ -100,6 +100,13 @@ def iso6336_stiffness(p: GearParameters, tooth: ToothProperties = ToothPropertie
     here). The per-pair values scale ISO's steel/steel stiffness by E / 206 GPa. ISO's c' holds for
     a line load F_t K_A / b >= 100 N/mm and is reduced in proportion below it; that reduction needs the
     load and is not applied here.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, iso6336_stiffness
+    >>> iso = iso6336_stiffness(GearParameters())
+    >>> round(iso.c_prime, 2), round(iso.c_gamma, 2)  # N / (mm um)
+    (14.19, 22.5)
     """
     z1, z2 = sorted((p.z_p, p.z_g))
     c1, c2, c3 = _ISO_C[:3]  # the profile-shift terms C4..C9 vanish for x1 = x2 = 0

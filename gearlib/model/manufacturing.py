@@ -169,6 +169,13 @@ def manufacturing_errors(p: GearParameters, grade: int, n_realisations: int = 1,
     """Random errors of ``n_realisations`` healthy gear pairs made to ISO 1328 ``grade`` (module docstring).
 
     ``seed`` fixes the draw (NumPy's default generator), so a study can be repeated exactly.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, manufacturing_errors
+    >>> e = manufacturing_errors(GearParameters(), grade=6, n_realisations=3, seed=1)
+    >>> e.n_realisations, e.pinion_pitch.shape
+    (3, (3, 58))
     """
     grade = _checked_grade(grade)
     if isinstance(n_realisations, bool) or not isinstance(n_realisations, (int, np.integer)) or n_realisations < 1:

@@ -81,7 +81,16 @@ def pairs_in_contact(t: ArrayLike, p: GearParameters) -> NDArray[np.int_]:
 @takes_model
 def mesh_stiffness(t: ArrayLike, p: GearParameters) -> NDArray[np.float64]:
     """Mesh stiffness K_m(t) = n(t) k_pair, N/m (the rectangular wave of the paper's Fig. 2); n(t)^2 k_pair
-    for ``mesh_force_form="per-pair-sum"`` (every pair carrying K_m delta: Eq. 8 read literally)."""
+    for ``mesh_force_form="per-pair-sum"`` (every pair carrying K_m delta: Eq. 8 read literally).
+
+    Examples
+    --------
+    Two pairs in contact for the first (eps - 1) T of the mesh period, one after (equal load sharing):
+
+    >>> from gearlib import GearParameters, mesh_stiffness
+    >>> mesh_stiffness([0.0, 0.6e-3], GearParameters()).tolist()
+    [20000000.0, 10000000.0]
+    """
     n = pairs_in_contact(t, p)
     return (n * n if p.mesh_force_form == "per-pair-sum" else n) * p.k_pair
 

@@ -320,7 +320,15 @@ def parse_assignment(text: str) -> tuple[str, Any]:
 def parameters_of(model: Any, name: str = "p") -> GearParameters:
     """The :class:`GearParameters` of ``model``: the parameters themselves, or those a built model carries
     (a :class:`~gearlib.model.system.GearSystem`, or any result with ``.params``). Anything else is a
-    ``TypeError`` naming the argument ``name`` and what it accepts."""
+    ``TypeError`` naming the argument ``name`` and what it accepts.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, gear_system, parameters_of
+    >>> p = GearParameters(mu0=0.2)
+    >>> parameters_of(gear_system(p)) is p
+    True
+    """
     if isinstance(model, GearParameters):
         return model
     params = getattr(model, "params", None)

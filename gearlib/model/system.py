@@ -377,7 +377,15 @@ def _segment_matrices(sys_: GearSystem, reduced: bool) -> tuple[SegmentMatrices,
 @takes_model
 @lru_cache(maxsize=64)
 def gear_system(p: GearParameters) -> GearSystem:
-    """Build (once per parameter set) the numeric model used by every solver."""
+    """Build (once per parameter set) the numeric model used by every solver.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, gear_system
+    >>> model = gear_system(GearParameters())
+    >>> model.time_base.gmf_hz, round(model.mesh_period * 1e3, 4)
+    (1435.5, 0.6966)
+    """
     return GearSystem(p, gear_geometry(p))
 
 

@@ -713,6 +713,16 @@ def pair_stiffness(
     """Stiffness of one tooth pair along the line of action, N/m: 1 / (sum of its compliances).
 
     See :func:`tooth_compliances` for the arguments; the crack, if any, is on this pair's pinion tooth.
+
+    Examples
+    --------
+    At the pitch point, healthy and with a 1 mm root crack on the pinion tooth:
+
+    >>> from gearlib import Crack, GearParameters, gear_geometry, pair_stiffness
+    >>> p = GearParameters()
+    >>> rho = gear_geometry(p).pitch_arm_p
+    >>> round(float(pair_stiffness(rho, p)) / 1e8, 3), round(float(pair_stiffness(rho, p, crack=Crack(1e-3))) / 1e8, 3)
+    (1.487, 1.4)
     """
     return 1.0 / tooth_compliances(rho_p, p, tooth, crack).total
 

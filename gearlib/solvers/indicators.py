@@ -201,6 +201,16 @@ def condition_indicators(
     ValueError
         Too short or non-finite signal, n_teeth < 1, a bad count, or a sideband of the measured
         harmonics at or above the Nyquist order N / 2.
+
+    Examples
+    --------
+    A pure mesh tone has the kurtosis of a sine, 1.5:
+
+    >>> import numpy as np
+    >>> from gearlib import condition_indicators
+    >>> x = np.sin(2 * np.pi * 58 * np.arange(58 * 16) / (58 * 16))
+    >>> round(condition_indicators(x, 58).kurtosis, 3)
+    1.5
     """
     x = _validated(signal)
     z = _validated_count("n_teeth", n_teeth, 1)

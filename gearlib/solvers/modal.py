@@ -74,7 +74,14 @@ class ModalAnalysis:
 
 
 def modal_analysis(model: Model) -> ModalAnalysis:
-    """Eigen-analysis of the mean (average-stiffness, friction-free) system of a model (or parameters)."""
+    """Eigen-analysis of the mean (average-stiffness, friction-free) system of a model (or parameters).
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, modal_analysis
+    >>> [round(f) for f in modal_analysis(GearParameters()).frequencies_hz()]
+    [923, 1007, 1254, 1539, 2173]
+    """
     sys_ = as_system(model)
     p = sys_.params
     coeffs = sys_.mean_coefficients()

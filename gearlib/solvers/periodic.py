@@ -264,6 +264,13 @@ def periodic_steady_state(
     The steps: march points of every segment (:func:`_march_points`), hop propagators and the
     monodromy matrix, the fixed point z* = (I - Phi)^-1 c, the orbit carried across the period from
     z* (:func:`_orbit_states`), then accelerations, harmonics and peak (:func:`_steady_state_of`).
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, periodic_steady_state
+    >>> ss = periodic_steady_state(GearParameters())
+    >>> [round(a) for a in ss.harmonic_amplitudes("y_p")]  # pinion Y at 1-3 x GMF, m/s^2
+    [798, 465, 168]
     """
     sys_ = as_system(model)
     _check_settings(sys_.params, samples_per_period, n_harmonics, gauss_points, max_hop_fraction)

@@ -253,6 +253,13 @@ def revolution_steady_state(
         ``k_fb = 0`` (no steady state), a bad setting, or a class's function returning bad coefficients.
     ParametricInstabilityError
         The periodic solution is unstable.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, cracked_mesh, revolution_steady_state
+    >>> rev = revolution_steady_state(cracked_mesh(GearParameters(), 1e-3).mesh)
+    >>> round(rev.indicators("y_p").sideband_index, 1)
+    1.1
     """
     mesh = as_revolution_mesh(model)
     p = mesh.params

@@ -86,6 +86,13 @@ def friction_comparison(model: GearSystem | GearParameters, *, t_end: float = 0.
     periods).
 
     Raises :class:`~gearlib.solvers.periodic.ParametricInstabilityError` if either has no stable steady state.
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, friction_comparison
+    >>> c = friction_comparison(GearParameters(mu0=0.1))
+    >>> round(c.ratio("y_p"), 3)  # Y peak with friction over without
+    0.998
     """
     p = as_parameters(model)
     if p.friction_is_piecewise_affine:

@@ -140,6 +140,13 @@ def cracked_mesh(
 
     Raises ValueError for a depth outside [0, :func:`~gearlib.model.tooth_stiffness.max_crack_depth`] (the
     crack model's limit) or a bad angle (from :class:`~gearlib.model.tooth_stiffness.Crack`).
+
+    Examples
+    --------
+    >>> from gearlib import GearParameters, cracked_mesh
+    >>> cm = cracked_mesh(GearParameters(), 1e-3)
+    >>> round(cm.effective_face_width * 1e3, 3)  # mm of steel tooth that give the paper's mean stiffness
+    0.759
     """
     p = as_parameters(model)
     tooth = ToothProperties() if tooth is None else tooth

@@ -155,7 +155,15 @@ def stiffness_model_comparison(
     """Every model of ``models`` on ``case`` (default :func:`book_pair`; parameters or a built model take
     the book's tooth), healthy and with a root crack at ``crack_fractions`` of each model's deepest.
 
-    ``n_points`` positions along the path of contact, ``n_times`` instants of the mesh stiffness."""
+    ``n_points`` positions along the path of contact, ``n_times`` instants of the mesh stiffness.
+
+    Examples
+    --------
+    >>> from gearlib import stiffness_model_comparison, wu2008_pair
+    >>> c = stiffness_model_comparison(wu2008_pair(), ["book", "tian2004"], crack_fractions=(0.0, 1.0))
+    >>> [round(r.max_single_pair / c.iso.single_pair, 2) for r in c.results]  # against ISO's c'b
+    [1.1, 3.18]
+    """
     if case is None:
         case = book_pair()
     elif not isinstance(case, PairCase):
