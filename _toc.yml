@@ -15,6 +15,7 @@ chapters:
   - file: book/cracked_tooth
   - file: book/crack_detection
   - file: book/stiffness_models
+  - file: book/your_gear_pair
   - file: book/scorecard
   - file: book/gaps
   - file: book/forensics

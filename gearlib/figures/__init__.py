@@ -26,7 +26,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     "forensics": ("friction_bound_figure", "friction_stability_figure", "reconstruction_table", "fingerprint_table",
                   "reconstruction_scorecard_table"),
     "friction": ("friction_arms_figure", "sliding_velocity_figure", "friction_force_torque_figure", "friction_power_figure", "friction_summary_figure"),
-    "geometry": ("parameter_table", "geometry_table", "meshing_schematic"),
+    "geometry": ("parameter_table", "geometry_table", "design_table", "meshing_schematic"),
     "model": ("six_dof_schematic",),
     "modes": ("modal_table", "frequency_response_figure", "modes_vs_bearing_stiffness_figure"),
     "response": ("time_response_figure", "transient_figure", "periodic_check_figure", "spectrum_figure", "harmonic_bars_figure", "message_figure"),

@@ -21,10 +21,11 @@ from ..model.geometry import gear_geometry
 from ..model.mesh import contact_positions
 from ..model.friction import friction_arms
 from ..paper import PAPER
+from ..model.design import GearDesign
 from ..model.parameters import GearParameters, takes_model
 from ._style import COLORS, FIGURE_WIDTH_IN, figure_legend, new_axes, new_figure, styled
 
-__all__ = ["parameter_table", "geometry_table", "meshing_schematic"]
+__all__ = ["parameter_table", "geometry_table", "design_table", "meshing_schematic"]
 
 MM = 1e3  # m -> mm
 
@@ -39,7 +40,8 @@ def parameter_table(p: GearParameters) -> str:
 
     Two columns per wheel are not needed: each row gives the pinion's and the gear's value. The gear
     speed is the model's (base-radius kinematics); Table 1's printed value is shown next to it, as is
-    the printed contact ratio next to the derived one.
+    the printed contact ratio next to the derived one (for the paper's pair only:
+    :attr:`GearParameters.is_paper_case`).
     """
 
     g = gear_geometry(p)
@@ -52,18 +54,37 @@ def parameter_table(p: GearParameters) -> str:
         _row(
             "Rotation speed (rpm)",
             f"{p.n_p_rpm:.1f}",
-            f"{g.n_g_rpm:.1f} (Table 1: {PAPER['gear_speed_rpm']:.1f})",
+            f"{g.n_g_rpm:.1f}" + (f" (Table 1: {PAPER['gear_speed_rpm']:.1f})" if p.is_paper_case else ""),
         ),
         _row("Pressure angle $\\alpha$ (°)", f"{p.alpha_deg:.0f}", f"{p.alpha_deg:.0f}"),
         _row("Addendum $h_a$ (mm)", f"{p.h_a * MM:.2f}", f"{p.h_a * MM:.2f}"),
         _row(
             "Contact ratio $\\varepsilon$",
-            f"{g.contact_ratio:.4f} (Table 1: {g.contact_ratio_printed:.4f})",
+            f"{g.contact_ratio:.4f}" + (f" (Table 1: {g.contact_ratio_printed:.4f})" if p.is_paper_case else ""),
             "same",
         ),
         _row("Motor torque $T_p$ (N m)", f"{p.T_p:.1f}", "-"),
         _row("Load torque $T_g$ (N m)", "-", f"{p.T_g:.1f}"),
     ]
+    return "\n".join(lines)
+
+
+def design_table(design: GearDesign) -> str:
+    """A Markdown table of what :func:`gearlib.gear_pair_from_design` derived and what stays assumed:
+    input, value (SI, or as named), and where it comes from."""
+    p, m = design.params, design.module
+    derived = [
+        ("pitch radii $r_p$, $r_g$", f"{p.r_p * MM:.2f}, {p.r_g * MM:.2f} mm", "$z m / 2$"),
+        ("addendum $h_a$", f"{p.h_a * MM:.2f} mm", f"{p.h_a / m:g} module"),
+        ("masses $m_p$, $m_g$", f"{p.m_p:.3f}, {p.m_g:.3f} kg", "solid discs, $\\rho \\pi r^2 b$"),
+        ("load torque $T_g$", f"{p.T_g:.1f} N m", "$T_p z_g / z_p$"),
+        ("stiffness per pair $k_{pair}$", f"{p.k_pair:.3g} N/m",
+         "ISO 6336-1 $c_{\\gamma\\alpha} b / \\varepsilon$" if design.stiffness == "iso6336"
+         else "mean potential-energy mesh $/ \\varepsilon$"),
+    ]
+    lines = [_row("input", "value", "from"), _row("---", "---", "---")]
+    lines += [_row(a, b, c) for a, b, c in derived]
+    lines += [_row(f"`{k}`", f"{getattr(p, k):.3g}", text) for k, text in design.assumptions.items()]
     return "\n".join(lines)
 
 
