@@ -61,12 +61,17 @@ sphinx:
   extra_extensions:
     - sphinx_exercise
     - sphinxcontrib.bibtex
+    # the API reference (book/api): pages generated from gearlib's numpydoc docstrings
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
   # book/_ext: live_links (the "run this chapter live" link and the note under every widget), bib_style
   # (author-year labels), page_layout (alt text from captions, table cells labelled for phones).
   local_extensions:
     live_links: book/_ext/
     bib_style: book/_ext/
     page_layout: book/_ext/
+    # api_docstrings: plain-text formulas (|a|) kept as written; links to front-door names resolved
+    api_docstrings: book/_ext/
   config:
     # sphinxcontrib.bibtex is added by Jupyter Book when bibtex_bibfiles is set.
     bibtex_reference_style: author_year
@@ -86,3 +91,16 @@ sphinx:
       widget_paths.js: {}  # book/_static: where the embedder's icon fonts are (no 404s)
       offline/html-manager/embed-amd.js: {}
     nb_execution_show_tb: true
+    # The API reference: signatures from the code (no type hints repeated: the docstrings give types,
+    # units and shapes), members in the order of the source, short names, long signatures one
+    # parameter a line (they fit a phone's column).
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    add_module_names: false
+    maximum_signature_line_length: 60
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    # -n checks every cross-reference; the "type" fields of the docstrings are words (units, shapes,
+    # "array_like"), not class names, so only they are not looked up.
+    nitpick_ignore_regex:
+      - [py:class, ".*"]

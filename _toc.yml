@@ -19,4 +19,66 @@ chapters:
   - file: book/scorecard
   - file: book/gaps
   - file: book/forensics
+  - file: book/api/index
+    sections:
+      - file: book/api/api_gearlib
+      - file: book/api/api_figures
+      - file: book/api/api_widgets
+      - file: book/api/api_model_design
+      - file: book/api/api_model_equations
+      - file: book/api/api_model_friction
+      - file: book/api/api_model_geometry
+      - file: book/api/api_model_involute
+      - file: book/api/api_model_iso6336
+      - file: book/api/api_model_manufacturing
+      - file: book/api/api_model_mesh
+      - file: book/api/api_model_parameters
+      - file: book/api/api_model_revolution_mesh
+      - file: book/api/api_model_system
+      - file: book/api/api_model_tooth_stiffness
+      - file: book/api/api_paper
+      - file: book/api/api_solvers_diagnostics
+      - file: book/api/api_solvers_error_response
+      - file: book/api/api_solvers_green
+      - file: book/api/api_solvers_indicators
+      - file: book/api/api_solvers_modal
+      - file: book/api/api_solvers_period_maps
+      - file: book/api/api_solvers_periodic
+      - file: book/api/api_solvers_response
+      - file: book/api/api_solvers_revolution
+      - file: book/api/api_solvers_simulation
+      - file: book/api/api_solvers_spectra
+      - file: book/api/api_studies_comparison
+      - file: book/api/api_studies_cracked_tooth
+      - file: book/api/api_studies_detection
+      - file: book/api/api_studies_forensics
+      - file: book/api/api_studies_identification
+      - file: book/api/api_studies_modal_studies
+      - file: book/api/api_studies_parallel
+      - file: book/api/api_studies_reconstruction
+      - file: book/api/api_studies_scorecard
+      - file: book/api/api_studies_stiffness_models
+      - file: book/api/api_studies_sweep
+      - file: book/api/api_studies_variants
+      - file: book/api/api_figures_cracked_tooth
+      - file: book/api/api_figures_detection
+      - file: book/api/api_figures_forensics
+      - file: book/api/api_figures_friction
+      - file: book/api/api_figures_geometry
+      - file: book/api/api_figures_model
+      - file: book/api/api_figures_modes
+      - file: book/api/api_figures_response
+      - file: book/api/api_figures_response_views
+      - file: book/api/api_figures_scorecard
+      - file: book/api/api_figures_stiffness
+      - file: book/api/api_figures_stiffness_models
+      - file: book/api/api_figures_sweep
+      - file: book/api/api_widgets_cracked_tooth
+      - file: book/api/api_widgets_detection
+      - file: book/api/api_widgets_friction
+      - file: book/api/api_widgets_modes
+      - file: book/api/api_widgets_response
+      - file: book/api/api_widgets_stiffness
+      - file: book/api/api_widgets_sweep
+      - file: book/api/api_widgets_variants
   - file: book/bibliography

@@ -1,42 +1,60 @@
 """gearlib: the 6-DOF spur-gear model of Hamad, Brethee & Ibrahim (2021), corrected and tested.
 
-The front door. Everything a chapter or a script needs is a name of this package (the model, the
-solvers, the studies), of :mod:`gearlib.figures` (the figures) or of :mod:`gearlib.widgets` (the
-widgets)::
+The front door: everything a chapter or a script needs is a name of this package, of
+:mod:`gearlib.figures` (the figures) or of :mod:`gearlib.widgets` (the widgets), imported on first
+use, so ``import gearlib`` stays light. Every function that needs the model takes the parameters or
+the model built from them once (``gear_system(p)``); every result carries its parameters and its time
+base. The book's chapter "API reference" has a page per module.
 
-    from gearlib import GearParameters, gear_system, periodic_steady_state
-    model = gear_system(GearParameters(mu0=0.1))
-    ss = periodic_steady_state(model)
-    ss.time_base.gmf_hz, ss.peak_of("y_p")
+Tasks
+-----
+Build a pair
+    ``GearParameters`` (Table 1 by default), ``paper_parameters``, ``gear_pair_from_design`` (your own
+    pair from teeth, module, face width, material, speed, torque), ``gear_system``, ``gear_geometry``.
+Mesh and tooth stiffness
+    ``mesh_stiffness``, ``mean_mesh_stiffness``, ``pair_stiffness``, ``pe_mesh_stiffness``,
+    ``tooth_compliances``, ``ToothProperties``, ``STIFFNESS_MODELS``, ``iso6336_stiffness``,
+    ``stiffness_model_comparison``.
+Friction
+    ``friction_arms``, ``sliding_velocity``, ``friction_factors``, ``friction_force``,
+    ``friction_torques``, ``friction_power``.
+Equations of motion
+    ``derive_equations``, ``printed_equations``.
+Modes
+    ``modal_analysis``, ``frequency_response``, ``mean_system_response``, ``bearing_stiffness_scan``.
+Steady state and time response
+    ``periodic_steady_state``, ``floquet_multipliers``, ``is_stable``, ``simulate``,
+    ``revolution_steady_state``, ``error_steady_state``.
+Spectra
+    ``amplitude_spectrum``, ``harmonic_amplitudes``, ``peak_amplitude``.
+Friction studies
+    ``friction_comparison``, ``damping_study``, ``friction_variant_study``, ``friction_bound``,
+    ``friction_stability``, ``reconstruction_search``.
+A cracked tooth
+    ``Crack``, ``max_crack_depth``, ``cracked_mesh``, ``crack_depth_sweep``, ``crack_indicators``,
+    ``condition_indicators``.
+Detection
+    ``manufacturing_errors``, ``diagnostic_indicators``, ``DetectionSettings``, ``detection_study``.
+Sweeps and executors
+    ``speed_sweep``, ``stability_map``, ``identification_study``, ``map_points`` (every parameter
+    study takes ``executor=``, any ``concurrent.futures.Executor``).
+The paper's numbers
+    ``PAPER``, ``scorecard``.
+Figures and widgets
+    :mod:`gearlib.figures` (one function per figure, ``harmonic_bars_figure``, ...) and
+    :mod:`gearlib.widgets` (``spectra_widget``, ...).
 
-Names are imported on first use, so ``import gearlib`` stays light: the solvers import SciPy when
-called, the derivation's numeric form is generated code (:mod:`gearlib.model.codegen`), and SymPy is
-imported only by code that derives. The model core needs NumPy, SciPy and SymPy;
-``gearlib.figures`` adds Matplotlib and ``gearlib.widgets`` ipywidgets (the extras
-``gearlib[figures]`` and ``gearlib[widgets]``).
+Names are imported on first use: the solvers import SciPy when called, the derivation's numeric form
+is generated code (``gearlib.model.codegen``), and SymPy is imported only by code that derives.
+The model core needs NumPy, SciPy and SymPy; ``gearlib.figures`` adds Matplotlib and
+``gearlib.widgets`` ipywidgets (the extras ``gearlib[figures]`` and ``gearlib[widgets]``).
 
-The folders are the layers (:data:`LAYERS`, enforced by ``tests/test_layers.py``): a module imports
-only from its own folder or from a folder below it, and never in a cycle.
-
-==============  ===================================================================================
-``paper``       the paper's reported numbers (imports nothing of gearlib)
-``model/``      parameters, geometry, mesh, tooth stiffness (potential energy, ISO 6336), friction,
-                the SymPy derivation and its generated numeric form, the built system, the mesh
-                over a revolution
-``solvers/``    modes, steady state over a mesh period and over a revolution, time integration,
-                spectra, condition indicators, the response protocol every result follows
-``studies/``    the questions the chapters ask: friction comparison, modal and bearing scans, speed
-                sweeps and stability maps, identification, variants, the scorecard, a cracked tooth,
-                the tooth-stiffness models side by side, crack detection
-``figures/``    draw results (never solve)
-``course_kit``  the paper's figures as files for slides (solves, then calls the figures)
-``widgets/``    controls -> a study -> a figure
-``__main__``    the command line
-==============  ===================================================================================
-
-Every solver and study takes the model -- the built :class:`GearSystem` (:func:`gear_system`), or
-:class:`GearParameters` as a convenience -- and every response carries its parameters and its time
-base (:attr:`~gearlib.solvers.response.DofAccess.time_base`) with accessors by DOF name.
+The folders are the layers (``LAYERS``, enforced by ``tests/test_layers.py``): a module imports
+only from its own folder or from a folder below it, and never in a cycle: ``paper`` (the paper's
+reported numbers), ``model/`` (parameters, design, geometry, mesh, tooth stiffness, friction, the
+SymPy derivation and its generated form, the built system), ``solvers/`` (modes, steady states,
+time integration, spectra, indicators), ``studies/`` (the questions the chapters ask),
+``figures/``, ``course_kit``, ``widgets/``, ``__main__`` (the command line).
 """
 
 from __future__ import annotations

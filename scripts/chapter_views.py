@@ -10,7 +10,8 @@ outputs, with the markdown rendered to what any Jupyter front end displays --
 * ``{glue:figure}`` -> the glued PNG as a cell attachment with its numbered caption;
 * admonitions -> quoted blocks; exercises -> numbered headings; solutions -> collapsed headings;
 * ``$$ ... $$ (label)`` -> ``\\tag{N.k}``; ``{eq}``, ``{numref}``, ``{doc}``, ``{ref}``, ``{cite}``
-  -> the number, title or author-year text the built book shows;
+  -> the number, title or author-year text the built book shows; ``{py:obj}`` (a link into the API
+  reference) -> the name as inline code;
 
 and the ``glue`` bookkeeping (its calls and its outputs, which no front end renders) removed, so
 that a reader who re-runs a view needs nothing but ``gearlib``. The chapter sources stay
@@ -145,6 +146,9 @@ def _role(ctx: _Context, name: str, content: str) -> str:
     if name == "ref":
         text, label = _explicit(content)
         return text or n.sections.get(label, label)
+    if name.startswith("py:"):  # a link into the API reference: in a notebook, the name as code
+        text, target = _explicit(content)
+        return f"`{text or target.lstrip('~')}`"
     if name in ("cite", "cite:p", "cite:t"):
         keys = [k.strip() for k in content.split(",")]
         if name == "cite:t":

@@ -156,6 +156,32 @@ def test_names_split_out_of_the_revolution_solver_import_from_its_path_with_a_wa
         revolution.no_such  # noqa: B018
 
 
+def test_the_task_index_names_only_what_the_front_doors_export():
+    doc = gearlib.__doc__
+    index = doc[doc.index("Tasks\n-----"):doc.index("Names are imported on first use")]
+    names = set(re.findall(r"``([A-Za-z_][A-Za-z0-9_]*)``", index))
+    doors = set(gearlib.__all__) | set(gearlib.figures.__all__) | set(gearlib.widgets.__all__)
+    assert len(names) >= 50 and names - doors - {"executor"} == set()
+
+
+def test_the_api_reference_has_a_page_per_module_of_the_front_doors():
+    import yaml
+
+    doors = {"gearlib": gearlib, "gearlib.figures": gearlib.figures, "gearlib.widgets": gearlib.widgets}
+    modules = set(doors)
+    for name, door in doors.items():
+        modules |= {f"{name}{m}" if m.startswith(".") else f"{name}.{m}" for m in door.EXPORTS}
+    pages = {}
+    for page in (ROOT / "book" / "api").glob("*.rst"):
+        found = re.findall(r"^\.\. automodule:: (\S+)$", page.read_text(), re.M)
+        assert len(found) == 1, page
+        pages[found[0]] = page
+    assert set(pages) == modules
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    api = next(c for c in toc["chapters"] if c["file"] == "book/api/index")
+    assert sorted(s["file"] for s in api["sections"]) == sorted(f"book/api/{p.stem}" for p in pages.values())
+
+
 def test_the_version_is_in_one_place():
     import tomllib
     from importlib.metadata import version

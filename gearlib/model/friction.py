@@ -58,7 +58,7 @@ __all__ = [
 def friction_arms(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Friction arms rho_p,i and rho_g,i = N1N2 - rho_p,i of the two tooth pairs, m.
 
-    Returns arrays of shape (2, *t.shape); use :func:`gearlib.model.mesh.contact_positions` for which pairs
+    Returns arrays of shape ``(2, *t.shape)``; use :func:`gearlib.model.mesh.contact_positions` for which pairs
     are in contact.
     """
     rho_p, _ = contact_positions(t, p)
@@ -79,7 +79,7 @@ def sliding_velocity(
     angular_velocities : (omega_p, omega_g), optional
         Actual angular velocities, rad/s; default the nominal ones (the paper's Eq. 6).
 
-    Returns an array of shape (2, *t.shape); NaN for a pair that is not in contact (it has no sliding
+    The result has one row per pair, shape (2,) + t.shape; NaN for a pair that is not in contact (it has no sliding
     velocity).
 
     Examples
@@ -139,7 +139,7 @@ def friction_factors(
 
     The share of the mesh force each pair's friction sees follows ``p.friction_load_sharing``:
     1/n (equal load sharing, the paper's model), 1 (no load sharing), or 1 for pair 0 only.
-    ``shares``, shape (2, *t.shape), gives the shares N_i / N directly instead, e.g. in proportion to
+    ``shares``, shape ``(2, *t.shape)``, gives the shares N_i / N directly instead, e.g. in proportion to
     the pairs' stiffnesses when they differ (:mod:`gearlib.cracked_mesh`); each column must sum to 1
     over the pairs in contact.
     """

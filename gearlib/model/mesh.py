@@ -57,9 +57,9 @@ def contact_positions(t: ArrayLike, p: GearParameters) -> tuple[NDArray[np.float
 
     Returns
     -------
-    rho_p : ndarray, shape (2, *t.shape)
+    rho_p : ndarray, shape ``(2, *t.shape)``
         Distance from N1 to the contact point of pair i, m (defined also when not in contact).
-    in_contact : ndarray of bool, shape (2, *t.shape)
+    in_contact : ndarray of bool, shape ``(2, *t.shape)``
         True where pair i is on the path of contact A-B.
     """
     g = gear_geometry(p)

@@ -250,7 +250,7 @@ def _check_number(name: str, value: Any, spec: dict[str, Any]) -> None:
 def _range_text(spec: dict[str, Any]) -> str:
     lo_bracket = "[" if spec["closed_lo"] else "("
     hi = "inf" if math.isinf(spec["hi"]) else f"{spec['hi']:g}"
-    unit = f" {spec['unit']} (SI)" if spec.get("unit") else ""
+    unit = f" {spec['unit']}" if spec.get("unit") else ""
     return f"{lo_bracket}{spec['lo']:g}, {hi}){unit}"
 
 
@@ -284,6 +284,18 @@ _SPECS: dict[str, dict[str, Any]] = {
     "sliding_pinion_speed_scale": {"type": float, **_positive(0.0, 1.0e3)},
     "friction_direction": {"choices": ("off-line", "along-line")},
 }
+
+def _valid_ranges_section() -> str:
+    """The docstring's list of valid ranges, written from the checks themselves (one source)."""
+    lines = ["", "    Notes", "    -----", "    Valid ranges, checked when the object is built (a bad value is a ValueError naming the field,",
+             "    the range and the unit):", ""]
+    for name, spec in _SPECS.items():
+        text = ", ".join(repr(c) for c in spec["choices"]) if "choices" in spec else _range_text(spec)
+        lines.append(f"    * ``{name}``: {text}")
+    return "\n".join(lines) + "\n"
+
+
+GearParameters.__doc__ = (GearParameters.__doc__ or "").rstrip() + "\n" + _valid_ranges_section()
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))
 _DEFAULTS: dict[str, Any] = {f.name: f.default for f in fields(GearParameters)}

@@ -234,6 +234,8 @@ class GearSystem:
         return np.asarray(fn(*self._constants, *coefficients.arguments()), dtype=float)
 
     def state_matrix(self, coefficients: MeshCoefficients, reduced: bool = True) -> NDArray[np.float64]:
+        """The state matrix A of z' = A z + b for scalar mesh coefficients (one instant), from the
+        derivation's generated numeric form; ``reduced`` in the reduced positions (the angle deviation)."""
         fns = _numeric_functions()
         return self._evaluate(fns.A_reduced if reduced else fns.A_full, coefficients)
 
@@ -242,7 +244,7 @@ class GearSystem:
 
         The fields of ``coefficients`` are broadcast to one shape and flattened to n points. The
         derivation's lambdified A is run once on the arrays, its matrix assembled as a stack
-        (:func:`_batched_function`); if that does not reproduce a pointwise :meth:`state_matrix` call
+        (``_batched_function``); if that does not reproduce a pointwise :meth:`GearSystem.state_matrix` call
         at the first point, A is evaluated point by point instead.
         """
         fns = _numeric_functions()

@@ -729,7 +729,7 @@ def pair_stiffness(
 
 @takes_model
 def cracked_pairs(t: ArrayLike, p: GearParameters) -> NDArray[np.bool_]:
-    """Which tracked pair carries the cracked pinion tooth at time ``t`` (s), shape (2, *t.shape).
+    """Which tracked pair carries the cracked pinion tooth at time ``t`` (s), shape ``(2, *t.shape)``.
 
     The cracked tooth is the one that enters contact at A at t = 0 (and every z_p mesh periods
     after): the pair entering in mesh period k carries pinion tooth k mod z_p.
@@ -749,7 +749,7 @@ def pair_stiffnesses(
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """PE stiffness of each tracked tooth pair at time ``t`` (s), N/m, and which pairs are in contact.
 
-    Both arrays have shape (2, *t.shape); a pair out of contact has stiffness 0. The pairs follow the
+    Both arrays have shape ``(2, *t.shape)``; a pair out of contact has stiffness 0. The pairs follow the
     nominal rotation of :func:`gearlib.model.mesh.contact_positions`. ``cracked`` (booleans broadcastable to
     that shape) marks the pairs whose pinion tooth carries ``crack``; by default
     :func:`cracked_pairs` (pinion tooth 0 is cracked).

@@ -109,7 +109,7 @@ def error_steady_state(
     The errors repeat with the hunting period (:func:`gearlib.model.manufacturing.hunting_period`, z_p
     z_g mesh periods when the teeth numbers have no common factor), the mesh's classes with the
     pinion revolution; the steady state is periodic with the hunting period. Each class's period is
-    propagated once with the error shapes as inputs (:func:`class_maps`); the periods are then a march
+    propagated once with the error shapes as inputs (:func:`gearlib.solvers.period_maps.class_maps`); the periods are then a march
     of the 11 states of all realisations at once. The periodic fixed point at t = 0 is reached by a
     march from rest over the L revolutions before it, L the smallest with rho^L <= 1e-16 (rho the
     revolution's largest Floquet multiplier: what is left of the start is below round-off); where L

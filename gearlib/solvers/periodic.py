@@ -261,9 +261,11 @@ def periodic_steady_state(
     ParametricInstabilityError
         The periodic solution is unstable (parametric resonance).
 
-    The steps: march points of every segment (:func:`_march_points`), hop propagators and the
+    Notes
+    -----
+    The steps: march points of every segment (``_march_points``), hop propagators and the
     monodromy matrix, the fixed point z* = (I - Phi)^-1 c, the orbit carried across the period from
-    z* (:func:`_orbit_states`), then accelerations, harmonics and peak (:func:`_steady_state_of`).
+    z* (``_orbit_states``), then accelerations, harmonics and peak (``_steady_state_of``).
 
     Examples
     --------

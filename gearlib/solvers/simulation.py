@@ -1,4 +1,4 @@
-"""Time integration of the equations of motion with :func:`scipy.integrate.solve_ivp`.
+"""Time integration of the equations of motion with ``scipy.integrate.solve_ivp``.
 
 This is the paper's computation (it used MATLAB's ode15s): start from the static equilibrium and
 integrate through the transient. The right-hand side jumps at every switching instant, so the
@@ -174,7 +174,7 @@ def simulate(
     t_end : float
         Simulated time, s; must cover at least one mesh period.
     method : {"Radau", "BDF", "LSODA", "RK45", "DOP853"}
-        :func:`scipy.integrate.solve_ivp` method (Radau, BDF and LSODA receive the exact Jacobian).
+        ``scipy.integrate.solve_ivp`` method (Radau, BDF and LSODA receive the exact Jacobian).
     rtol : float
         Relative tolerance; absolute tolerances are ``rtol`` times each state's typical size.
     samples_per_period : int

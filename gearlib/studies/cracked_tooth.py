@@ -7,7 +7,7 @@ crack that lowers its bending and shear stiffness. The mesh then repeats once pe
 (z_p mesh periods), and :mod:`gearlib.solvers.revolution` gives its exact periodic steady state.
 
 Model choices (each stated in the book's chapter "A cracked tooth")
-------------------------------------------------------------------
+-------------------------------------------------------------------
 * **Which periods the crack touches.** The cracked tooth is pinion tooth 0, entering contact at A at
   t = 0 (as in :func:`gearlib.model.tooth_stiffness.pe_mesh_stiffness`). In mesh period 0 it is pair 0 (it
   entered last) for the whole period; in period 1 it is pair 1 until it leaves at B, after

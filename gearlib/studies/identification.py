@@ -118,6 +118,8 @@ def fit_bearing_stiffness(
     equal : fit one stiffness for x and y (k_bx = k_by) instead of two.
     bounds : search range of each stiffness, N/m.
 
+    Notes
+    -----
     When the targets cannot be met, the least error is still determined but its minimiser may not
     be: over a range of one stiffness the two matched modes may not depend on it at all. The result
     then says so (``unique``) and gives the valley of stiffnesses within :data:`VALLEY_TOLERANCE` of

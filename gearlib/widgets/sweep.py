@@ -1,7 +1,7 @@
 """Widget of the chapter "Beyond the paper": speed range and friction coefficient -> the order plot.
 
 The speed range is not a field of :class:`~gearlib.model.parameters.GearParameters`, so this builder wraps
-:func:`gearlib.widgets._base.parameter_widget` (which owns ``mu0``) and redraws through the same
+``gearlib.widgets._base.parameter_widget`` (which owns ``mu0``) and redraws through the same
 ``draw`` when the range slider moves. Each redraw is one :func:`gearlib.studies.sweep.speed_sweep` of
 ``n_speeds`` periodic steady states (a few ms each) and the order plot.
 """

@@ -7,7 +7,7 @@ left out; the chapter runs them once. Each change solves the steady state twice,
 the slider's mu0, and redraws :func:`gearlib.figures.scorecard.variant_response_figure`.
 
 The dropdown's value is a variant name, not a parameter, so this builder follows the pattern of
-:func:`gearlib.widgets._base.parameter_widget` (Output + redraw on observe, errors shown as a
+``gearlib.widgets._base.parameter_widget`` (Output + redraw on observe, errors shown as a
 message, default figure drawn at creation) without using it.
 """
 
