@@ -149,7 +149,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ".studies.stiffness_models": ("CRACK_FRACTIONS", "PairCase", "book_pair", "wu2008_pair",
                                   "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
-                           "detection_study", "noise_levels"),
+                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES"),
 }
 
 __getattr__, __dir__, __all__ = attach(__name__, {k.lstrip("."): v for k, v in EXPORTS.items()})

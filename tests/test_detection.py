@@ -46,8 +46,11 @@ def test_less_noise_and_finer_gears_find_smaller_cracks():
         return gl.detection_study(P, depths, [0.1], settings=settings, signals=("y_p",), indicators=("fm4",))
     noisy, quiet, fine = run(), run(snr_db=40.0), run(grade=2)
     assert quiet.noise_rms["y_p"] == pytest.approx(noisy.noise_rms["y_p"] / 10, rel=1e-12)
-    # the same draws, scaled: detection only improves overall
-    assert quiet.probability_of_detection.sum() > noisy.probability_of_detection.sum()
+    # the same draws, scaled by 1/10: the smallest detectable crack is no deeper, and the deepest cracks
+    # are always found (below detectability the share above the threshold is the false-alarm rate's
+    # sampling noise, which is why the whole curve is not compared)
+    assert quiet.smallest_detectable[0, 0, 0] <= noisy.smallest_detectable[0, 0, 0]
+    assert np.all(quiet.probability_of_detection[0, 0, 0, -2:] == 1.0)
     # at 20 dB the gears' own errors, not the sensor, set the limit: a finer grade finds smaller cracks
     assert fine.smallest_detectable[0, 0, 0] < noisy.smallest_detectable[0, 0, 0]
 
@@ -90,3 +93,24 @@ def test_bad_settings_and_inputs_name_what_is_valid():
         gl.detection_study(P, [1e-3, 9e-3], settings=SMALL)
     with pytest.raises(ValueError, match="signals=.*invalid"):
         gl.detection_study(P, [1e-3], settings=SMALL, signals=("z_p",))
+
+
+def test_a_number_reproduces_from_any_call_that_asks_for_it():
+    # one noise stream per signal and role: asking for more signals or friction coefficients changes
+    # nothing of what was asked before (the audit found Y's answer moving with the signals requested)
+    s = gl.DetectionSettings(n_realisations=20)
+    depths = [0.8e-3, 1.6e-3]
+    alone = gl.detection_study(P, depths, [0.1], settings=s, signals=("y_p",), indicators=("fm4", "na4"))
+    more = gl.detection_study(P, depths, [0.0, 0.1], settings=s, signals=("x_p", "transmission_error", "y_p"),
+                              indicators=("fm4", "na4"))
+    np.testing.assert_array_equal(alone.healthy[0, 0], more.healthy[1, 2])
+    np.testing.assert_array_equal(alone.cracked[0, 0], more.cracked[1, 2])
+    np.testing.assert_array_equal(alone.thresholds[0, 0], more.thresholds[1, 2])
+    # the streams differ between signals and roles, and follow the seed
+    draws = {(sig, role): gl.noise_stream(s.seed, sig, role).normal(size=4)
+             for sig in gl.DETECTION_SIGNALS for role in gl.NOISE_ROLES}
+    assert len({tuple(v) for v in draws.values()}) == len(draws)
+    np.testing.assert_array_equal(gl.noise_stream(7, "y_p", "healthy").normal(size=3),
+                                  gl.noise_stream(7, "y_p", "healthy").normal(size=3))
+    with pytest.raises(ValueError, match="role='both' are invalid"):
+        gl.noise_stream(1, "y_p", "both")

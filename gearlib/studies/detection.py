@@ -20,7 +20,9 @@ noise. The study, for each friction coefficient:
    smallest depth from which it stays at or above ``detection``.
 
 Common random numbers: the cracked gears of every depth share one draw of errors and of noise (so the
-curves over depth are smooth), independent of the healthy gears' draws.
+curves over depth are smooth), independent of the healthy gears' draws; every friction coefficient sees
+the same draws. Each signal's noise in each role has a stream of its own (:func:`noise_stream`), so a
+number does not depend on what else a call asks for.
 """
 
 from __future__ import annotations
@@ -42,7 +44,7 @@ from ..model.tooth_stiffness import ToothProperties
 from .cracked_tooth import cracked_mesh
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
-           "noise_levels"]
+           "noise_levels", "noise_stream", "NOISE_ROLES"]
 
 #: The signals watched: accelerations of the pinion's and the gear's bearings, and the transmission error.
 DETECTION_SIGNALS = ("y_p", "x_p", "y_g", "x_g", "transmission_error")
@@ -167,6 +169,20 @@ class DetectionStudy:
         return np.where(np.all(np.isnan(d), axis=-1), np.nan, np.nanmin(np.where(np.isnan(d), np.inf, d), axis=-1))
 
 
+#: What a noise draw is for: the healthy gears' records or the cracked gears' (one stream each).
+NOISE_ROLES = ("healthy", "cracked")
+
+
+def noise_stream(seed: int, signal: str, role: str) -> np.random.Generator:
+    """The random stream of the measurement noise of one signal in one role, seeded by (seed, signal,
+    role) alone: a number of the study reproduces from any call that asks for it, whatever other
+    signals, friction coefficients or depths that call requests."""
+    if signal not in DETECTION_SIGNALS or role not in NOISE_ROLES:
+        raise ValueError(f"signal={signal!r}, role={role!r} are invalid: one of {', '.join(DETECTION_SIGNALS)}; "
+                         f"one of {', '.join(NOISE_ROLES)}")
+    return np.random.default_rng([seed, 2, NOISE_ROLES.index(role), DETECTION_SIGNALS.index(signal)])
+
+
 @takes_model
 def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[str, ...],
                  tooth: ToothProperties | None = None) -> dict[str, float]:
@@ -214,14 +230,16 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     noise = noise_levels(p, s, sigs, tooth)
     errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed)
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
-    rng = np.random.default_rng(s.seed + 2)
     healthy = np.empty((mus.size, len(sigs), len(inds), R))
     cracked = np.empty((mus.size, len(sigs), len(inds), d.size, R))
-
     n_samples = p.z_p * s.samples_per_period
 
-    def noise_draw(name: str) -> NDArray[np.float64]:
-        return rng.normal(0.0, noise[name] / math.sqrt(N), size=(R, n_samples))
+    def noise_draw(name: str, role: str) -> NDArray[np.float64]:
+        # one draw per signal and role, common to every mu0 and depth (common random numbers)
+        return noise_stream(s.seed, name, role).normal(0.0, noise[name] / math.sqrt(N), size=(R, n_samples))
+
+    healthy_noise = {name: noise_draw(name, "healthy") for name in sigs}
+    cracked_noise = {name: noise_draw(name, "cracked") for name in sigs}
 
     for i, mu in enumerate(mus):
         q = p.replace(mu0=float(mu))
@@ -230,9 +248,8 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
         h = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_h, **solve)
         reference = {}
-        cracked_noise = {name: noise_draw(name) for name in sigs}  # common to every depth
         for k, name in enumerate(sigs):
-            own = diagnostic_indicators(h.averages[name] + noise_draw(name), q.z_p)
+            own = diagnostic_indicators(h.averages[name] + healthy_noise[name], q.z_p)
             # NA4's reference: the mean residual variance of the healthy averages
             reference[name] = float(np.mean(own.residual_variance))
             values = own.with_reference(reference[name])

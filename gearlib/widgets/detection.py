@@ -18,7 +18,7 @@ from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
 from ..solvers.error_response import error_steady_state
 from ..solvers.period_maps import PropagatorCache
 from ..studies.cracked_tooth import cracked_mesh
-from ..studies.detection import SIGNAL_LABELS, DetectionSettings, noise_levels
+from ..studies.detection import SIGNAL_LABELS, DetectionSettings, noise_levels, noise_stream
 from ._base import RESTART_NOTE, show_figure, slider
 
 __all__ = ["detection_widget"]
@@ -78,7 +78,6 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
     def redraw(*_: Any) -> None:
         m, q = float(mu0.value), float(depth.value) * 1e-3
         scale = math.sqrt(2.0) ** (int(grade.value) - _BASE_GRADE)
-        rng = np.random.default_rng(settings.seed + 2)
         sigma = {s: unit_noise[s] * 10.0 ** (-float(snr.value) / 20.0) / math.sqrt(settings.n_revolutions)
                  for s in signals}
         name = str(indicator.value)
@@ -89,7 +88,8 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
             for case, qq in (("healthy", 0.0), ("cracked", q)):
                 a = averages(m, qq)[s]
                 perfect, real = a[-1], a[:-1]
-                tsa = perfect + scale * (real - perfect) + rng.normal(0.0, sigma[s], size=real.shape)
+                noise = noise_stream(settings.seed, s, case).normal(0.0, sigma[s], size=real.shape)
+                tsa = perfect + scale * (real - perfect) + noise
                 values[case] = diagnostic_indicators(tsa, base.z_p)
             reference = float(np.mean(values["healthy"].residual_variance))
             for case in values:
