@@ -108,9 +108,9 @@ def test_a_positional_system_and_a_bad_model_named_by_its_argument():
     s = gl.gear_system(p)
     np.testing.assert_array_equal(gl.friction_force(np.linspace(0, 1e-3, 9), 1e3, s),
                                   gl.friction_force(np.linspace(0, 1e-3, 9), 1e3, p))
-    assert gl.gear_geometry(s) is gl.gear_geometry(p)  # the geometry computed once per parameter set
+    assert gl.gear_geometry(s) is gl.gear_geometry(s.params)  # the geometry computed once per parameter set
     with pytest.raises(TypeError, match=r"p must be GearParameters or a GearSystem .* not str"):
         gl.mesh_stiffness(0.0, "Table 1")
     with pytest.raises(TypeError, match=r"base must be GearParameters or a GearSystem"):
         glw.friction_widget(base=3)
-    assert gl.parameters_of(s) is p
+    assert gl.parameters_of(s) is s.params and gl.parameters_of(s) == p

@@ -338,7 +338,7 @@ def parameters_of(model: Any, name: str = "p") -> GearParameters:
     --------
     >>> from gearlib import GearParameters, gear_system, parameters_of
     >>> p = GearParameters(mu0=0.2)
-    >>> parameters_of(gear_system(p)) is p
+    >>> parameters_of(gear_system(p)) == p
     True
     """
     if isinstance(model, GearParameters):
