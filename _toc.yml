@@ -55,6 +55,7 @@ chapters:
       - file: book/api/api_studies_identification
       - file: book/api/api_studies_modal_studies
       - file: book/api/api_studies_parallel
+      - file: book/api/api_studies_pod
       - file: book/api/api_studies_reconstruction
       - file: book/api/api_studies_scorecard
       - file: book/api/api_studies_stiffness_models

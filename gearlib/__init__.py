@@ -34,7 +34,8 @@ A cracked tooth
     ``Crack``, ``max_crack_depth``, ``cracked_mesh``, ``crack_depth_sweep``, ``crack_indicators``,
     ``condition_indicators``.
 Detection
-    ``manufacturing_errors``, ``diagnostic_indicators``, ``DetectionSettings``, ``detection_study``.
+    ``manufacturing_errors``, ``diagnostic_indicators``, ``DetectionSettings``, ``detection_study``,
+    ``fit_pod`` (a90 and a90/95 from hit/miss data).
 Sweeps and executors
     ``speed_sweep``, ``stability_map``, ``identification_study``, ``map_points`` (every parameter
     study takes ``executor=``, any ``concurrent.futures.Executor``).
@@ -148,6 +149,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                                "INDICATOR_NAMES"),
     ".studies.stiffness_models": ("CRACK_FRACTIONS", "PairCase", "book_pair", "wu2008_pair",
                                   "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
+    ".studies.pod": ("PodCurve", "fit_pod", "Z_95"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
                            "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES"),
 }

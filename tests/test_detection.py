@@ -114,3 +114,86 @@ def test_a_number_reproduces_from_any_call_that_asks_for_it():
                                   gl.noise_stream(7, "y_p", "healthy").normal(size=3))
     with pytest.raises(ValueError, match="role='both' are invalid"):
         gl.noise_stream(1, "y_p", "both")
+
+
+def _synthetic(R=2000, seed=0, shift=(0.0, 0.5, 1.0, 2.0)):
+    """A study of three correlated indicators on one signal, healthy and validation from one law."""
+    rng = np.random.default_rng(seed)
+    cov = [[1.0, 0.6, 0.2], [0.6, 1.0, 0.4], [0.2, 0.4, 1.0]]
+    healthy = rng.multivariate_normal(np.zeros(3), cov, size=R).T[None, None]
+    validation = rng.multivariate_normal(np.zeros(3), cov, size=R).T[None, None]
+    cracked = np.stack([rng.multivariate_normal(np.full(3, d), cov, size=R).T for d in shift], axis=1)[None, None]
+    s = gl.DetectionSettings(n_realisations=R, false_alarm=0.05)
+    thresholds = np.quantile(healthy, 0.95, axis=-1)
+    return gl.DetectionStudy(P, s, np.array([0.5, 1.0, 1.5, 2.0]) * 1e-3, np.array([0.1]), ("y_p",),
+                             ("fm0", "fm4", "na4"), {"y_p": 1.0}, healthy, cracked, thresholds,
+                             validation=validation)
+
+
+def test_familywise_thresholds_hold_the_rate_of_any_alarm():
+    st = _synthetic()
+    fw = st.familywise_thresholds[0, 0]
+    assert np.all(fw >= st.thresholds[0, 0])  # stricter than each indicator alone
+    any_alarm = np.any(st.healthy[0, 0] > fw[:, None], axis=0).mean()
+    assert any_alarm == pytest.approx(0.05, abs=2.0 / 2000)
+    # one indicator at 5 % each lets 'some' alarm reach far more than 5 % (the audit's 16-21 %)
+    assert np.any(st.healthy[0, 0] > st.thresholds[0, 0][:, None], axis=0).mean() > 0.08
+    # on independent healthy gears the familywise rate is within its exact 95 % interval of 5 %
+    rate, (lo, hi) = st.false_alarm_check("y_p")
+    assert lo <= 0.05 <= hi and hi - lo < 0.03
+    rate1, _ = st.false_alarm_check("y_p", "fm4")
+    assert rate1 == np.mean(st.validation[0, 0, 1] > st.thresholds[0, 0, 1])
+
+
+def test_hits_and_the_pod_curve_of_a_study():
+    st = _synthetic(R=400)
+    np.testing.assert_array_equal(st.hits("y_p", "na4"), (st.cracked[0, 0, 2] > st.thresholds[0, 0, 2]).sum(axis=-1))
+    fw = st.familywise_thresholds[0, 0]
+    np.testing.assert_array_equal(st.hits("y_p"), np.any(st.cracked[0, 0] > fw[:, None, None], axis=0).sum(axis=-1))
+    c = st.pod_curve("y_p")
+    floor = np.any(st.healthy[0, 0] > fw[:, None], axis=0).mean()
+    ref = gl.fit_pod(st.depths, st.hits("y_p"), np.full(4, 400), floor=floor)
+    assert c.floor == floor
+    assert (c.a90, c.a90_95) == (ref.a90, ref.a90_95)
+    assert c.converged and st.depths[0] < c.a90 < c.a90_95
+    no_check = gl.DetectionStudy(*[getattr(st, f) for f in ("params", "settings", "depths", "mu0", "signals",
+                                                            "indicators", "noise_rms", "healthy", "cracked",
+                                                            "thresholds")])
+    with pytest.raises(ValueError, match="no independent healthy set"):
+        no_check.false_alarm_check("y_p")
+
+
+def test_the_study_draws_its_validation_gears_independently():
+    s = gl.DetectionSettings(n_realisations=20)
+    st = gl.detection_study(P, [1.0e-3, 2.0e-3], [0.1], settings=s, signals=("y_p",), indicators=("fm4", "na4"))
+    assert st.validation.shape == st.healthy.shape
+    assert not np.allclose(st.validation, st.healthy)
+    rate, (lo, hi) = st.false_alarm_check("y_p")
+    assert 0.0 <= lo <= rate <= hi <= 1.0
+    assert gl.detection_study(P, [1.0e-3], [0.1], settings=s, signals=("y_p",), indicators=("fm4",),
+                              validation=False).validation.size == 0
+
+
+def test_pod_curve_figure_draws_the_hits_and_the_fitted_curve():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from gearlib.figures import pod_curve_figure, pod_table
+
+    st = _synthetic(R=400)
+    fig = pod_curve_figure(st, signals=("y_p",), mu_indices=(0,))
+    try:
+        ax = fig.axes[0]
+        points, curve = ax.get_lines()[:2]
+        np.testing.assert_allclose(points.get_ydata(), st.hits("y_p") / 400, rtol=1e-15)
+        np.testing.assert_allclose(points.get_xdata(), st.depths * 1e3, rtol=1e-15)
+        c = st.pod_curve("y_p")
+        np.testing.assert_allclose(curve.get_ydata(), c.pod(np.asarray(curve.get_xdata()) * 1e-3), rtol=1e-12)
+    finally:
+        plt.close(fig)
+    rows = pod_table(st, signals=("y_p",)).splitlines()
+    assert rows[2].split("|")[3].strip() == f"{c.a90 * 1e3:.2f}"
+    rate, (lo, hi) = st.false_alarm_check("y_p")
+    assert rows[2].split("|")[5].strip() == f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f})"

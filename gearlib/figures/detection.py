@@ -23,7 +23,7 @@ from ._style import COLORS, FIGURE_WIDTH_IN, OKABE_ITO, fixed_margin_figure, leg
 from ._tables import text_cell
 
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
-           "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView"]
+           "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table"]
 
 #: How each indicator is written.
 INDICATOR_TITLES = {"fm0": "FM0", "fm4": "FM4", "na4": "NA4", "energy_ratio": "energy ratio",
@@ -118,6 +118,59 @@ def detection_probability_figure(study: DetectionStudy, signals: Sequence[str] =
     axes[-1, 0].set_xlabel("crack depth $q$ (mm)")
     legend_off_data(axes[0, 0], where="lower", ncols=min(2, len(mu_indices)))
     return fig
+
+
+@styled
+def pod_curve_figure(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
+                     mu_indices: Sequence[int] = (0, -1)) -> Figure:
+    """Hit/miss PoD curves (MIL-HDBK-1823A, :meth:`DetectionStudy.pod_curve`): one panel per signal, for
+    each mu0 of ``mu_indices`` the share of cracked gears found at each depth by any indicator at the
+    familywise thresholds (markers), the fitted curve (line) and its pointwise 95 % band (shaded), and
+    a90/95 (vertical tick) where it lies within the depths studied."""
+    n = len(signals)
+    fig, axes = new_figure(n, 1, figsize=(FIGURE_WIDTH_IN, 1.6 + 2.2 * n), sharex=True, squeeze=False)
+    styles = ((COLORS["without"], "-", "o"), (OKABE_ITO["orange"], "-.", "^"), (COLORS["with"], "--", "s"),
+              ("black", ":", "v"))
+    a = np.geomspace(study.depths[0], study.depths[-1], 200)
+    R = study.settings.n_realisations
+    for ax, sig in zip(axes[:, 0], signals):
+        for j, i in enumerate(mu_indices):
+            color, ls, marker = styles[j % len(styles)]
+            ax.plot(study.depths * 1e3, study.hits(sig, None, i) / R, ls="none", marker=marker, ms=3.5, color=color,
+                    label=f"$\\mu_0$ = {study.mu0[i]:g}")
+            c = study.pod_curve(sig, None, i)
+            if c.converged:
+                lo, hi = c.band(a)
+                ax.fill_between(a * 1e3, lo, hi, color=color, alpha=0.15, lw=0)
+                ax.plot(a * 1e3, c.pod(a), color=color, ls=ls, lw=1.4)
+                if c.a90_95 <= study.depths[-1]:
+                    ax.axvline(c.a90_95 * 1e3, color=color, ls=ls, lw=1.0, ymax=0.3)
+        ax.axhline(0.9, color="black", ls=":", lw=1.0)
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_title(SIGNAL_LABELS[sig])
+        ax.set_ylabel("detection\nprobability")
+    axes[-1, 0].set_xlabel("crack depth $q$ (mm)")
+    legend_off_data(axes[0, 0], where="lower", ncols=min(2, len(mu_indices)))
+    return fig
+
+
+def pod_table(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
+              mu_indices: Sequence[int] | None = None) -> str:
+    """A Markdown table, a row per signal and mu0: a90 and a90/95 (mm) by any indicator at the familywise
+    thresholds, and the false-alarm rate measured on the independent healthy gears with its exact 95 %
+    interval (%). "--": no a90/95 within the depths studied (no fit, or a bound beyond the deepest)."""
+    rows = ["| signal | $\\mu_0$ | $a_{90}$ (mm) | $a_{90/95}$ (mm) | false alarms (%) |", "| --- | ---: | ---: | ---: | ---: |"]
+    top = study.depths[-1]
+    for sig in signals:
+        for i in (range(study.mu0.size) if mu_indices is None else mu_indices):
+            c = study.pod_curve(sig, None, i)
+            ok = c.converged and c.a90_95 <= top
+            rate, (lo, hi) = study.false_alarm_check(sig, None, i)
+            a90 = f"{c.a90 * 1e3:.2f}" if ok else "--"
+            a95 = f"{c.a90_95 * 1e3:.2f}" if ok else "--"
+            rows.append(f"| {text_cell(SIGNAL_LABELS[sig])} | {study.mu0[i]:g} | {a90} | {a95} | "
+                        f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f}) |")
+    return "\n".join(rows)
 
 
 @styled

@@ -28,7 +28,7 @@ number does not depend on what else a call asks for.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -42,6 +42,7 @@ from ..solvers.period_maps import PropagatorCache
 from ..solvers.revolution import revolution_steady_state
 from ..model.tooth_stiffness import ToothProperties
 from .cracked_tooth import cracked_mesh
+from .pod import PodCurve, fit_pod
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
            "noise_levels", "noise_stream", "NOISE_ROLES"]
@@ -120,6 +121,9 @@ class DetectionStudy:
     cracked : of the cracked ones, shape (n_mu, n_sig, n_ind, n_d, R).
     thresholds : (1 - false alarm) quantiles of ``healthy``, shape (n_mu, n_sig, n_ind).
     tooth : the tooth-stiffness model of the gears (:class:`~gearlib.model.tooth_stiffness.ToothProperties`).
+    validation : indicator values of R other healthy gears, drawn independently of ``healthy`` (errors
+        and noise), shape (n_mu, n_sig, n_ind, R): where the false-alarm rate of a threshold set on
+        ``healthy`` is measured (:meth:`false_alarm_check`). Empty if the study made none.
     """
 
     params: GearParameters
@@ -133,6 +137,59 @@ class DetectionStudy:
     cracked: NDArray[np.float64]
     thresholds: NDArray[np.float64]
     tooth: ToothProperties = ToothProperties()
+    validation: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+
+    @property
+    def familywise_thresholds(self) -> NDArray[np.float64]:
+        """Per-indicator thresholds that hold the false-alarm rate of *any* indicator of a signal (the
+        maximum statistic over its indicators): each indicator's healthy values are ranked, the
+        healthy gears' largest rank over the indicators sets one percentile level L such that a
+        share ``false_alarm`` of them exceed it, and each threshold is that indicator's L-quantile.
+        An alarm is any indicator above its threshold. Shape (n_mu, n_sig, n_ind)."""
+        h = self.healthy
+        R = h.shape[-1]
+        ranks = (np.argsort(np.argsort(h, axis=-1), axis=-1) + 1) / R  # empirical CDF of each gear's value
+        level = np.quantile(ranks.max(axis=-2), 1.0 - self.settings.false_alarm, axis=-1)  # (n_mu, n_sig)
+        return np.stack([[np.quantile(h[i, k], level[i, k], axis=-1) for k in range(h.shape[1])]
+                         for i in range(h.shape[0])])
+
+    def _alarms(self, values: NDArray[np.float64], signal: str, indicator: str | None, mu_index: int) -> NDArray[np.bool_]:
+        """Which of ``values`` (indicators first, then any axes) raise an alarm: one indicator against
+        its own threshold, or (``indicator`` None) any indicator against the familywise thresholds."""
+        k, m = self.index(signal, self.indicators[0] if indicator is None else indicator)
+        if indicator is not None:
+            return values[m] > self.thresholds[mu_index, k, m]
+        t = self.familywise_thresholds[mu_index, k]
+        return np.any(values > t.reshape((-1,) + (1,) * (values.ndim - 1)), axis=0)
+
+    def hits(self, signal: str, indicator: str | None = None, mu_index: int = 0) -> NDArray[np.int_]:
+        """Cracked gears found at each depth, shape (n_d,) (out of ``settings.n_realisations``); by one
+        indicator, or by any of the study's indicators at the familywise thresholds (None)."""
+        k, _ = self.index(signal, self.indicators[0])
+        return self._alarms(self.cracked[mu_index, k], signal, indicator, mu_index).sum(axis=-1)
+
+    def pod_curve(self, signal: str, indicator: str | None = None, mu_index: int = 0) -> PodCurve:
+        """The hit/miss PoD curve of :meth:`hits` (MIL-HDBK-1823A; :func:`gearlib.studies.pod.fit_pod`):
+        a90 and a90/95 of the signal at ``mu0[mu_index]``. Its false-call floor is the share of the
+        healthy gears the same thresholds alarm on (what a crack too small to matter still scores)."""
+        k, _ = self.index(signal, self.indicators[0])
+        floor = float(self._alarms(self.healthy[mu_index, k], signal, indicator, mu_index).mean())
+        n = np.full(self.depths.size, self.settings.n_realisations)
+        return fit_pod(self.depths, self.hits(signal, indicator, mu_index), n, floor=min(floor, 0.5))
+
+    def false_alarm_check(self, signal: str, indicator: str | None = None,
+                          mu_index: int = 0) -> tuple[float, tuple[float, float]]:
+        """The false-alarm rate of the thresholds on the independent healthy gears (:attr:`validation`)
+        and its exact (Clopper-Pearson) 95 % confidence interval: (rate, (low, high))."""
+        if self.validation.size == 0:
+            raise ValueError("this study has no independent healthy set: detection_study(..., validation=True)")
+        from scipy.stats import binomtest
+
+        k, _ = self.index(signal, self.indicators[0])
+        alarms = self._alarms(self.validation[mu_index, k], signal, indicator, mu_index)
+        n_alarms, n = int(alarms.sum()), int(alarms.size)
+        ci = binomtest(n_alarms, n).proportion_ci(confidence_level=0.95, method="exact")
+        return n_alarms / n, (float(ci.low), float(ci.high))
 
     @property
     def probability_of_detection(self) -> NDArray[np.float64]:
@@ -169,8 +226,9 @@ class DetectionStudy:
         return np.where(np.all(np.isnan(d), axis=-1), np.nan, np.nanmin(np.where(np.isnan(d), np.inf, d), axis=-1))
 
 
-#: What a noise draw is for: the healthy gears' records or the cracked gears' (one stream each).
-NOISE_ROLES = ("healthy", "cracked")
+#: What a noise draw is for: the healthy gears' records, the cracked gears', or the independent healthy
+#: gears that check the false-alarm rate (one stream each).
+NOISE_ROLES = ("healthy", "cracked", "validation")
 
 
 def noise_stream(seed: int, signal: str, role: str) -> np.random.Generator:
@@ -210,11 +268,13 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
                     settings: DetectionSettings | None = None,
                     signals: tuple[str, ...] = DETECTION_SIGNALS,
                     indicators: tuple[str, ...] = DIAGNOSTIC_INDICATORS,
-                    tooth: ToothProperties | None = None) -> DetectionStudy:
+                    tooth: ToothProperties | None = None, validation: bool = True) -> DetectionStudy:
     """The detection study of the module docstring for crack ``depths`` (m) and friction coefficients
     ``mu0`` (default: none and the model's). ``tooth`` chooses the tooth-stiffness model (a preset of
     :data:`~gearlib.model.tooth_stiffness.STIFFNESS_MODELS` by :meth:`ToothProperties.from_model`;
-    default the book's), scaled to the paper's mean mesh stiffness as in :func:`cracked_mesh`."""
+    default the book's), scaled to the paper's mean mesh stiffness as in :func:`cracked_mesh`.
+    ``validation`` adds R more healthy gears, drawn independently, on which the false-alarm rate of the
+    thresholds is measured (:meth:`DetectionStudy.false_alarm_check`; one more solve per mu0)."""
     p = as_parameters(model)
     s = DetectionSettings() if settings is None else settings
     d = _checked_depths(p, depths, tooth)
@@ -230,6 +290,7 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     noise = noise_levels(p, s, sigs, tooth)
     errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed)
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
+    errors_v = manufacturing_errors(p, s.grade, R, seed=s.seed + 3) if validation else None
     healthy = np.empty((mus.size, len(sigs), len(inds), R))
     cracked = np.empty((mus.size, len(sigs), len(inds), d.size, R))
     n_samples = p.z_p * s.samples_per_period
@@ -240,6 +301,7 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
 
     healthy_noise = {name: noise_draw(name, "healthy") for name in sigs}
     cracked_noise = {name: noise_draw(name, "cracked") for name in sigs}
+    checks = np.empty((mus.size, len(sigs), len(inds), R)) if validation else np.empty(0)
 
     for i, mu in enumerate(mus):
         q = p.replace(mu0=float(mu))
@@ -255,6 +317,13 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
             values = own.with_reference(reference[name])
             for m, ind in enumerate(inds):
                 healthy[i, k, m] = values.value(ind)
+        if errors_v is not None:
+            v = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve)
+            for k, name in enumerate(sigs):
+                values = diagnostic_indicators(v.averages[name] + noise_draw(name, "validation"), q.z_p,
+                                               reference_variance=reference[name])
+                for m, ind in enumerate(inds):
+                    checks[i, k, m] = values.value(ind)
         for j, depth in enumerate(d):
             c = error_steady_state(cracked_mesh(q, float(depth), tooth=tooth).mesh, errors_c, **solve)
             for k, name in enumerate(sigs):
@@ -264,4 +333,4 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
                     cracked[i, k, m, j] = values.value(ind)
     thresholds = np.quantile(healthy, 1.0 - s.false_alarm, axis=-1)
     return DetectionStudy(p, s, d, mus, sigs, inds, noise, healthy, cracked, thresholds,
-                          ToothProperties() if tooth is None else tooth)
+                          ToothProperties() if tooth is None else tooth, checks)
