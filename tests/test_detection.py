@@ -182,7 +182,7 @@ def test_pod_curve_figure_draws_the_hits_and_the_fitted_curve():
 
     from gearlib.figures import pod_curve_figure, pod_table
 
-    st = _synthetic(R=400)
+    st = _synthetic(R=400, shift=(0.0, 1.0, 2.0, 3.5))
     fig = pod_curve_figure(st, signals=("y_p",), mu_indices=(0,))
     try:
         ax = fig.axes[0]
@@ -194,6 +194,7 @@ def test_pod_curve_figure_draws_the_hits_and_the_fitted_curve():
     finally:
         plt.close(fig)
     rows = pod_table(st, signals=("y_p",)).splitlines()
+    assert c.converged and c.a90_95 < st.depths[-1]
     assert rows[2].split("|")[3].strip() == f"{c.a90 * 1e3:.2f}"
     rate, (lo, hi) = st.false_alarm_check("y_p")
     assert rows[2].split("|")[5].strip() == f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f})"
