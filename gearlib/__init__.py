@@ -151,7 +151,8 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                                   "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
     ".studies.pod": ("PodCurve", "fit_pod", "Z_95"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
-                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES"),
+                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS",
+                           "SENSOR_FLOOR"),
 }
 
 __getattr__, __dir__, __all__ = attach(__name__, {k.lstrip("."): v for k, v in EXPORTS.items()})

@@ -198,3 +198,26 @@ def test_pod_curve_figure_draws_the_hits_and_the_fitted_curve():
     assert rows[2].split("|")[3].strip() == f"{c.a90 * 1e3:.2f}"
     rate, (lo, hi) = st.false_alarm_check("y_p")
     assert rows[2].split("|")[5].strip() == f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f})"
+
+
+def test_the_noise_models_by_their_definitions():
+    p = gl.GearParameters(mu0=0.2)
+    sigs = ("y_p", "x_p", "transmission_error")
+    floor = gl.noise_levels(p, gl.DetectionSettings(noise_model="sensor-floor"), sigs)
+    g = gl.gear_geometry(p)
+    step = 2 * np.pi / 20000
+    assert floor["y_p"] == floor["x_p"] == pytest.approx(0.00015 * 9.80665, rel=1e-15)
+    assert floor["transmission_error"] == pytest.approx(np.hypot(g.r_bp * step, g.r_bg * step) / np.sqrt(12), rel=1e-14)
+    own = gl.noise_levels(p, gl.DetectionSettings(noise_model="per-channel", snr_db=20.0), sigs)
+    ss = gl.revolution_steady_state(gl.cracked_mesh(p, 0.0).mesh, samples_per_period=16)
+    for name in ("y_p", "x_p"):
+        assert own[name] == pytest.approx(np.std(ss.acceleration[gl.dof_index(name)]) / 10.0, rel=1e-12)
+    # X without friction has no signal: no noise either, and the study says "not found", no crash
+    assert gl.noise_levels(p.replace(mu0=0.0), gl.DetectionSettings(noise_model="per-channel"), ("x_p",))["x_p"] == 0.0
+    st = gl.detection_study(p, [1.0e-3, 2.0e-3], [0.0, 0.2], signals=("x_p",), indicators=("fm4", "na4"),
+                            settings=gl.DetectionSettings(n_realisations=20, noise_model="per-channel"))
+    assert np.all(np.isnan(st.healthy[0])) and np.all(st.hits("x_p", None, 0) == 0)
+    assert not st.pod_curve("x_p", None, 0).converged
+    assert np.all(np.isfinite(st.healthy[1])) and st.noise_sigma[1, 0] > 0.0 == st.noise_sigma[0, 0]
+    with pytest.raises(ValueError, match="noise_model='loud' is invalid"):
+        gl.DetectionSettings(noise_model="loud")

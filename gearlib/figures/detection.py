@@ -7,7 +7,7 @@ Each figure draws results computed elsewhere (:mod:`gearlib.studies.detection`,
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -23,7 +23,8 @@ from ._style import COLORS, FIGURE_WIDTH_IN, OKABE_ITO, fixed_margin_figure, leg
 from ._tables import text_cell
 
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
-           "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table"]
+           "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table",
+           "a9095_table"]
 
 #: How each indicator is written.
 INDICATOR_TITLES = {"fm0": "FM0", "fm4": "FM4", "na4": "NA4", "energy_ratio": "energy ratio",
@@ -170,6 +171,29 @@ def pod_table(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
             a95 = f"{c.a90_95 * 1e3:.2f}" if ok else "--"
             rows.append(f"| {text_cell(SIGNAL_LABELS[sig])} | {study.mu0[i]:g} | {a90} | {a95} | "
                         f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f}) |")
+    return "\n".join(rows)
+
+
+def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = ("y_p", "x_p"),
+                mu0: Sequence[float] | None = None) -> str:
+    """A Markdown table of a90/95 (mm; by any indicator at the familywise thresholds), a row per study
+    (labelled by its key) and a column per signal and friction coefficient ``mu0`` (default the first
+    study's; each study must hold them). "--": none within the depths studied."""
+    first = next(iter(studies.values()))
+    mus = list(first.mu0 if mu0 is None else mu0)
+    names = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
+    cols = [f"{names.get(sg, sg)}, $\\mu_0$ = {m:g}" for sg in signals for m in mus]
+    rows = [f"| | {' | '.join(cols)} |", "| --- |" + " ---: |" * len(cols)]
+    for label, st in studies.items():
+        at = [np.flatnonzero(np.isclose(st.mu0, m)) for m in mus]
+        if any(a.size == 0 for a in at):
+            raise ValueError(f"mu0={mus!r}: the study {label!r} has mu0 {st.mu0.tolist()}")
+        cells = []
+        for sg in signals:
+            for i in (int(a[0]) for a in at):
+                c = st.pod_curve(sg, None, i)
+                cells.append(f"{c.a90_95 * 1e3:.2f}" if c.converged and c.a90_95 <= st.depths[-1] else "--")
+        rows.append(f"| {text_cell(label)} | " + " | ".join(cells) + " |")
     return "\n".join(rows)
 
 

@@ -36,7 +36,9 @@ from numpy.typing import ArrayLike, NDArray
 from ..model.manufacturing import GRADES, manufacturing_errors
 from ..model.parameters import GearParameters, takes_model
 from ..model.system import Model, as_parameters
+from ..model.geometry import gear_geometry
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
+from ..solvers.response import dof_index
 from ..solvers.error_response import error_steady_state
 from ..solvers.period_maps import PropagatorCache
 from ..solvers.revolution import revolution_steady_state
@@ -45,7 +47,7 @@ from .cracked_tooth import cracked_mesh
 from .pod import PodCurve, fit_pod
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
-           "noise_levels", "noise_stream", "NOISE_ROLES"]
+           "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "SENSOR_FLOOR"]
 
 #: The signals watched: accelerations of the pinion's and the gear's bearings, and the transmission error.
 DETECTION_SIGNALS = ("y_p", "x_p", "y_g", "x_g", "transmission_error")
@@ -72,6 +74,12 @@ class DetectionSettings:
         coarser than its defaults, which they match to below 1e-6 of the signal (tested), far below
         the noise.
     seed : seed of the draws (errors and noise).
+    noise_model : what limits the measurement (:data:`NOISE_MODELS`): ``"common"`` (one sigma for every
+        accelerometer at ``snr_db`` against the perfect frictionless gear's pinion Y, and its own for the
+        transmission error: the book's first study), ``"per-channel"`` (background vibration at
+        ``snr_db`` against each channel's own healthy RMS at the study's mu0), or ``"sensor-floor"``
+        (the sensors' own noise, the same absolute sigma on every accelerometer and the encoders'
+        quantisation on the transmission error: :data:`SENSOR_FLOOR`; ``snr_db`` is not used).
     """
 
     grade: int = 6
@@ -84,6 +92,7 @@ class DetectionSettings:
     panels_per_period: int = 8
     gauss_points: int = 4
     seed: int = 2026
+    noise_model: str = "common"
 
     def __post_init__(self) -> None:
         checks = (
@@ -100,6 +109,7 @@ class DetectionSettings:
              "1 to 64"),
             ("gauss_points", isinstance(self.gauss_points, int) and 1 <= self.gauss_points <= 12, "1 to 12"),
             ("seed", isinstance(self.seed, int) and self.seed >= 0, "an integer >= 0"),
+            ("noise_model", self.noise_model in NOISE_MODELS, "one of " + ", ".join(NOISE_MODELS)),
         )
         for name, ok, valid in checks:
             if isinstance(getattr(self, name), bool) or not ok:
@@ -124,6 +134,8 @@ class DetectionStudy:
     validation : indicator values of R other healthy gears, drawn independently of ``healthy`` (errors
         and noise), shape (n_mu, n_sig, n_ind, R): where the false-alarm rate of a threshold set on
         ``healthy`` is measured (:meth:`false_alarm_check`). Empty if the study made none.
+    noise_sigma : sigma of the raw record's noise per mu0 and signal, shape (n_mu, n_sig); ``noise_rms``
+        holds the first mu0's (the same at every mu0 but for the per-channel model).
     """
 
     params: GearParameters
@@ -138,6 +150,7 @@ class DetectionStudy:
     thresholds: NDArray[np.float64]
     tooth: ToothProperties = ToothProperties()
     validation: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+    noise_sigma: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
 
     @property
     def familywise_thresholds(self) -> NDArray[np.float64]:
@@ -226,6 +239,16 @@ class DetectionStudy:
         return np.where(np.all(np.isnan(d), axis=-1), np.nan, np.nanmin(np.where(np.isnan(d), np.inf, d), axis=-1))
 
 
+#: The noise models of :class:`DetectionSettings` (see its ``noise_model``).
+NOISE_MODELS = ("common", "per-channel", "sensor-floor")
+
+#: The sensors' own noise of the ``"sensor-floor"`` model. Accelerometer: the broadband resolution of a
+#: general-purpose ICP accelerometer, 0.00015 g rms over 1 Hz to 10 kHz (PCB Piezotronics 352C33 data
+#: sheet), the same on every bearing. Transmission error: each shaft's angle read by an incremental
+#: encoder of 5000 lines counted on both edges of both channels (20000 counts a revolution); uniform
+#: quantisation of a step d has the standard deviation d / sqrt(12), and the two shafts' errors add.
+SENSOR_FLOOR = {"acceleration_rms": 0.00015 * 9.80665, "encoder_counts": 20000}
+
 #: What a noise draw is for: the healthy gears' records, the cracked gears', or the independent healthy
 #: gears that check the false-alarm rate (one stream each).
 NOISE_ROLES = ("healthy", "cracked", "validation")
@@ -244,16 +267,34 @@ def noise_stream(seed: int, signal: str, role: str) -> np.random.Generator:
 @takes_model
 def noise_levels(p: GearParameters, settings: DetectionSettings, signals: tuple[str, ...],
                  tooth: ToothProperties | None = None) -> dict[str, float]:
-    """sigma of the raw record's noise per signal: the RMS about the mean of the perfect, frictionless
-    healthy gear's pinion Y acceleration (every accelerometer) or transmission error, over 10^(snr / 20).
-    ``tooth``: the tooth-stiffness model of the gear (default :class:`ToothProperties`)."""
-    state = revolution_steady_state(cracked_mesh(p.replace(mu0=0.0), 0.0, tooth=tooth).mesh,
+    """sigma of the raw record's noise per signal (m/s^2; m for the transmission error), by the
+    settings' ``noise_model``: ``"common"``, the standard deviation of the perfect, frictionless healthy
+    gear's pinion Y acceleration (every accelerometer) or transmission error over 10^(snr / 20);
+    ``"per-channel"``, each signal's own standard deviation on the perfect healthy gear at ``p.mu0``
+    over 10^(snr / 20) (0 for a channel with no signal, such as X without friction);
+    ``"sensor-floor"``, :data:`SENSOR_FLOOR`. ``tooth``: the tooth-stiffness model of the gear."""
+    if settings.noise_model == "sensor-floor":
+        g = gear_geometry(p)
+        step = 2.0 * math.pi / SENSOR_FLOOR["encoder_counts"]
+        te = math.hypot(g.r_bp * step, g.r_bg * step) / math.sqrt(12.0)
+        return {s: te if s == "transmission_error" else SENSOR_FLOOR["acceleration_rms"] for s in signals}
+    per_channel = settings.noise_model == "per-channel"
+    state = revolution_steady_state(cracked_mesh(p if per_channel else p.replace(mu0=0.0), 0.0, tooth=tooth).mesh,
                                     samples_per_period=settings.samples_per_period)
-    y = state.acceleration[2]  # y_p
-    te = state.state[:, 0]
     scale = 10.0 ** (settings.snr_db / 20.0)
-    rms = {"acceleration": float(np.std(y)) / scale, "transmission_error": float(np.std(te)) / scale}
-    return {s: rms["transmission_error" if s == "transmission_error" else "acceleration"] for s in signals}
+
+    def std(name: str) -> float:
+        return float(np.std(state.state[:, 0] if name == "transmission_error" else state.acceleration[dof_index(name)]))
+
+    y = std("y_p")
+    out = {}
+    for s in signals:
+        if per_channel:
+            own = std(s)
+            out[s] = own / scale if s == "transmission_error" or own > 1e-12 * y else 0.0
+        else:
+            out[s] = (std("transmission_error") if s == "transmission_error" else y) / scale
+    return out
 
 
 def _checked_depths(p: GearParameters, depths: ArrayLike, tooth: ToothProperties | None) -> NDArray[np.float64]:
@@ -287,50 +328,57 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     if not inds or any(x not in DIAGNOSTIC_INDICATORS for x in inds):
         raise ValueError(f"indicators={indicators!r} is invalid: names from {', '.join(DIAGNOSTIC_INDICATORS)}")
     R, N = s.n_realisations, s.n_revolutions
-    noise = noise_levels(p, s, sigs, tooth)
     errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed)
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
     errors_v = manufacturing_errors(p, s.grade, R, seed=s.seed + 3) if validation else None
     healthy = np.empty((mus.size, len(sigs), len(inds), R))
     cracked = np.empty((mus.size, len(sigs), len(inds), d.size, R))
-    n_samples = p.z_p * s.samples_per_period
-
-    def noise_draw(name: str, role: str) -> NDArray[np.float64]:
-        # one draw per signal and role, common to every mu0 and depth (common random numbers)
-        return noise_stream(s.seed, name, role).normal(0.0, noise[name] / math.sqrt(N), size=(R, n_samples))
-
-    healthy_noise = {name: noise_draw(name, "healthy") for name in sigs}
-    cracked_noise = {name: noise_draw(name, "cracked") for name in sigs}
     checks = np.empty((mus.size, len(sigs), len(inds), R)) if validation else np.empty(0)
+    n_samples = p.z_p * s.samples_per_period
+    # One unit draw per signal and role, common to every mu0 and depth (common random numbers),
+    # scaled by each mu0's noise level (only the per-channel model's levels move with mu0).
+    unit = {(name, role): noise_stream(s.seed, name, role).normal(0.0, 1.0, size=(R, n_samples))
+            for name in sigs for role in NOISE_ROLES if role != "validation" or validation}
+    fixed = None if s.noise_model == "per-channel" else noise_levels(p, s, sigs, tooth)
+    sigma = np.empty((mus.size, len(sigs)))
+
+    def noisy(averages: NDArray[np.float64], name: str, role: str, level: float) -> NDArray[np.float64]:
+        return averages + (level / math.sqrt(N)) * unit[name, role]
+
+    def values_of(x: NDArray[np.float64], reference: float) -> NDArray[np.float64]:
+        v = diagnostic_indicators(x, p.z_p, reference_variance=reference)
+        return np.array([v.value(ind) for ind in inds])
 
     for i, mu in enumerate(mus):
         q = p.replace(mu0=float(mu))
+        noise = fixed if fixed is not None else noise_levels(q, s, sigs, tooth)
+        sigma[i] = [noise[name] for name in sigs]
         cache = PropagatorCache()
         solve = dict(n_revolutions=N, outputs=sigs, samples_per_period=s.samples_per_period, cache=cache,
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
         h = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_h, **solve)
-        reference = {}
+        v = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve) if errors_v else None
+        reference: dict[str, float] = {}
         for k, name in enumerate(sigs):
-            own = diagnostic_indicators(h.averages[name] + healthy_noise[name], q.z_p)
+            if noise[name] == 0.0 and not np.any(h.averages[name]):
+                # no signal and no noise (X without friction, per-channel model): nothing to detect
+                healthy[i, k] = cracked[i, k] = np.nan
+                if v is not None:
+                    checks[i, k] = np.nan
+                continue
+            x = noisy(h.averages[name], name, "healthy", noise[name])
             # NA4's reference: the mean residual variance of the healthy averages
-            reference[name] = float(np.mean(own.residual_variance))
-            values = own.with_reference(reference[name])
-            for m, ind in enumerate(inds):
-                healthy[i, k, m] = values.value(ind)
-        if errors_v is not None:
-            v = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve)
-            for k, name in enumerate(sigs):
-                values = diagnostic_indicators(v.averages[name] + noise_draw(name, "validation"), q.z_p,
-                                               reference_variance=reference[name])
-                for m, ind in enumerate(inds):
-                    checks[i, k, m] = values.value(ind)
+            reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p).residual_variance))
+            healthy[i, k] = values_of(x, reference[name])
+            if v is not None:
+                checks[i, k] = values_of(noisy(v.averages[name], name, "validation", noise[name]), reference[name])
         for j, depth in enumerate(d):
             c = error_steady_state(cracked_mesh(q, float(depth), tooth=tooth).mesh, errors_c, **solve)
             for k, name in enumerate(sigs):
-                values = diagnostic_indicators(c.averages[name] + cracked_noise[name], q.z_p,
-                                               reference_variance=reference[name])
-                for m, ind in enumerate(inds):
-                    cracked[i, k, m, j] = values.value(ind)
+                if name in reference:
+                    cracked[i, k, :, j] = values_of(noisy(c.averages[name], name, "cracked", noise[name]),
+                                                    reference[name])
     thresholds = np.quantile(healthy, 1.0 - s.false_alarm, axis=-1)
-    return DetectionStudy(p, s, d, mus, sigs, inds, noise, healthy, cracked, thresholds,
-                          ToothProperties() if tooth is None else tooth, checks)
+    noise_rms = {name: float(sigma[0, k]) for k, name in enumerate(sigs)}
+    return DetectionStudy(p, s, d, mus, sigs, inds, noise_rms, healthy, cracked, thresholds,
+                          ToothProperties() if tooth is None else tooth, checks, sigma)
