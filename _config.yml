@@ -95,6 +95,7 @@ sphinx:
     # units and shapes), members in the order of the source, short names, long signatures one
     # parameter a line (they fit a phone's column).
     autodoc_member_order: bysource
+    autodoc_preserve_defaults: true
     autodoc_typehints: none
     add_module_names: false
     maximum_signature_line_length: 60

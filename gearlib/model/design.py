@@ -146,7 +146,8 @@ def gear_pair_from_design(
     --------
     The 19/48 pair of Wu, Zuo & Parey (2008), module 3.2 mm, 16 mm face width:
 
-    >>> d = gear_pair_from_design(19, 48, 3.2e-3, 16e-3, pinion_rpm=1500, pinion_torque=100, mu0=0.1)
+    >>> d = gear_pair_from_design(19, 48, 3.2e-3, 16e-3, pinion_rpm=1500,
+    ...                           pinion_torque=100, mu0=0.1)
     >>> round(d.params.r_p * 1e3, 1), round(d.params.T_g, 1)
     (30.4, 252.6)
     >>> sorted(d.assumptions)[:3]

@@ -87,7 +87,8 @@ def sliding_velocity(
     Pair 0 enters at A (approach: negative), pair 1 is past the pitch point (recess: positive):
 
     >>> from gearlib import GearParameters, sliding_velocity
-    >>> [round(float(v), 3) for v in sliding_velocity([0.0], GearParameters())[:, 0]]
+    >>> v = sliding_velocity([0.0], GearParameters())[:, 0]
+    >>> [round(float(x), 3) for x in v]
     [-1.25, 0.168]
     """
     g = gear_geometry(p)

@@ -25,8 +25,9 @@ healthy mesh (one class, from :meth:`GearSystem.coefficients` and :func:`gearlib
 :func:`paper_period_class` is its one class and :func:`coefficients_with_stiffness` gives the
 paper's damping and friction for any stiffness, which is what a damaged class usually needs::
 
-    from gearlib import (PeriodClass, RevolutionMesh, coefficients_with_stiffness, gear_system,
-                         paper_period_class, revolution_steady_state)
+    from gearlib import (PeriodClass, RevolutionMesh, gear_system,
+                         coefficients_with_stiffness, paper_period_class,
+                         revolution_steady_state)
     healthy = paper_period_class(p)
     T = gear_system(p).time_base.mesh_period
 
@@ -34,8 +35,11 @@ paper's damping and friction for any stiffness, which is what a damaged class us
         k = healthy.coefficients(tau).K_m * np.where(tau < 0.4 * T, 0.8, 1.0)
         return coefficients_with_stiffness(p, tau, k)
 
-    weak_class = PeriodClass(weak, healthy.breakpoints + (0.4 * T,), name="weak")
-    mesh = RevolutionMesh(p, period_class=(1, 1) + (0,) * (p.z_p - 2), classes=(healthy, weak_class))
+    edges = healthy.breakpoints + (0.4 * T,)
+    weak_class = PeriodClass(weak, edges, name="weak")
+    kinds = (1, 1) + (0,) * (p.z_p - 2)
+    mesh = RevolutionMesh(p, period_class=kinds,
+                          classes=(healthy, weak_class))
     ss = revolution_steady_state(mesh)
 """
 

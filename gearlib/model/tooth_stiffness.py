@@ -718,10 +718,12 @@ def pair_stiffness(
     --------
     At the pitch point, healthy and with a 1 mm root crack on the pinion tooth:
 
-    >>> from gearlib import Crack, GearParameters, gear_geometry, pair_stiffness
+    >>> from gearlib import Crack, GearParameters, gear_geometry
     >>> p = GearParameters()
     >>> rho = gear_geometry(p).pitch_arm_p
-    >>> round(float(pair_stiffness(rho, p)) / 1e8, 3), round(float(pair_stiffness(rho, p, crack=Crack(1e-3))) / 1e8, 3)
+    >>> healthy = float(pair_stiffness(rho, p))
+    >>> cracked = float(pair_stiffness(rho, p, crack=Crack(1e-3)))
+    >>> round(healthy / 1e8, 3), round(cracked / 1e8, 3)
     (1.487, 1.4)
     """
     return 1.0 / tooth_compliances(rho_p, p, tooth, crack).total

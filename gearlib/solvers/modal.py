@@ -79,7 +79,8 @@ def modal_analysis(model: Model) -> ModalAnalysis:
     Examples
     --------
     >>> from gearlib import GearParameters, modal_analysis
-    >>> [round(f) for f in modal_analysis(GearParameters()).frequencies_hz()]
+    >>> f = modal_analysis(GearParameters()).frequencies_hz()
+    >>> [round(x) for x in f]
     [923, 1007, 1254, 1539, 2173]
     """
     sys_ = as_system(model)

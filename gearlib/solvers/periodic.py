@@ -271,7 +271,7 @@ def periodic_steady_state(
     --------
     >>> from gearlib import GearParameters, periodic_steady_state
     >>> ss = periodic_steady_state(GearParameters())
-    >>> [round(a) for a in ss.harmonic_amplitudes("y_p")]  # pinion Y at 1-3 x GMF, m/s^2
+    >>> [round(a) for a in ss.harmonic_amplitudes("y_p")]  # 1-3 x GMF, m/s^2
     [798, 465, 168]
     """
     sys_ = as_system(model)

@@ -256,8 +256,9 @@ def revolution_steady_state(
 
     Examples
     --------
-    >>> from gearlib import GearParameters, cracked_mesh, revolution_steady_state
-    >>> rev = revolution_steady_state(cracked_mesh(GearParameters(), 1e-3).mesh)
+    >>> from gearlib import GearParameters, cracked_mesh
+    >>> mesh = cracked_mesh(GearParameters(), 1e-3).mesh
+    >>> rev = revolution_steady_state(mesh)
     >>> round(rev.indicators("y_p").sideband_index, 1)
     1.1
     """

@@ -145,7 +145,8 @@ def cracked_mesh(
     --------
     >>> from gearlib import GearParameters, cracked_mesh
     >>> cm = cracked_mesh(GearParameters(), 1e-3)
-    >>> round(cm.effective_face_width * 1e3, 3)  # mm of steel tooth that give the paper's mean stiffness
+    >>> # mm of steel tooth that give the paper's mean stiffness
+    >>> round(cm.effective_face_width * 1e3, 3)
     0.759
     """
     p = as_parameters(model)

@@ -160,8 +160,10 @@ def stiffness_model_comparison(
     Examples
     --------
     >>> from gearlib import stiffness_model_comparison, wu2008_pair
-    >>> c = stiffness_model_comparison(wu2008_pair(), ["book", "tian2004"], crack_fractions=(0.0, 1.0))
-    >>> [round(r.max_single_pair / c.iso.single_pair, 2) for r in c.results]  # against ISO's c'b
+    >>> c = stiffness_model_comparison(wu2008_pair(), ["book", "tian2004"],
+    ...                                crack_fractions=(0.0, 1.0))
+    >>> # the largest single-pair stiffness over ISO's c'b
+    >>> [round(r.max_single_pair / c.iso.single_pair, 2) for r in c.results]
     [1.1, 3.18]
     """
     if case is None:
