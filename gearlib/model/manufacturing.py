@@ -173,7 +173,7 @@ def manufacturing_errors(p: GearParameters, grade: int, n_realisations: int = 1,
     Examples
     --------
     >>> from gearlib import GearParameters, manufacturing_errors
-    >>> e = manufacturing_errors(GearParameters(), 6, n_realisations=3, seed=1)
+    >>> e = manufacturing_errors(GearParameters(), 6, 3, seed=1)
     >>> e.n_realisations, e.pinion_pitch.shape
     (3, (3, 58))
     """

@@ -78,15 +78,15 @@ def parameter_values(p: GearParameters) -> tuple[float, ...]:
 class MeshCoefficients:
     """The time-varying coefficients of the equations of motion, by name (scalars or arrays over t).
 
+    The field names are the names of :attr:`SymbolicModel.coefficients`; :meth:`arguments` orders the
+    values as the derivation does.
+
     Attributes
     ----------
     K_m : mesh stiffness, N/m.
     C_m : mesh damping, N s/m.
     mu : friction force per unit mesh force, F_f / N.
     a_p, a_g : friction torque arms per unit mesh force, T_fp / N and T_fg / N, m.
-
-    The field names are the names of :attr:`SymbolicModel.coefficients`; :meth:`arguments` orders the
-    values as the derivation does.
     """
 
     K_m: Any
