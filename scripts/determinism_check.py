@@ -33,7 +33,7 @@ IGNORE = "nbval-ignore-output"
 
 
 def file_patterns() -> list[tuple[str, str]]:
-    text = (ROOT / "tests" / "nbval_sanitize.cfg").read_text()
+    text = (ROOT / "tests" / "book" / "nbval_sanitize.cfg").read_text()
     return re.findall(r"^regex: (.*)$\n^replace: (.*)$", text, flags=re.MULTILINE)
 
 
