@@ -106,9 +106,12 @@ def strip_notebook(nb: dict[str, Any], where: str) -> tuple[dict[str, Any], int]
 
 
 def strip_file(src: Path, dst: Path) -> int:
-    """Write ``src`` (a notebook or a MyST markdown file) without solutions to ``dst``; solutions removed."""
+    """Write ``src`` (a notebook, a MyST markdown file or a reST page of the API reference, which holds no
+    exercises) without solutions to ``dst``; solutions removed."""
     where = str(src.relative_to(ROOT))
-    if src.suffix == ".ipynb":
+    if src.suffix == ".rst":
+        text, removed = src.read_text(encoding="utf-8"), 0
+    elif src.suffix == ".ipynb":
         nb, removed = strip_notebook(json.loads(src.read_text(encoding="utf-8")), where)
         text = json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
     else:
@@ -138,11 +141,11 @@ def toc_files(toc: dict[str, Any]) -> list[str]:
 
 
 def source_of(name: str) -> Path:
-    for suffix in (".ipynb", ".md"):
+    for suffix in (".ipynb", ".md", ".rst"):
         path = ROOT / f"{name}{suffix}"
         if path.exists():
             return path
-    raise FileNotFoundError(f"_toc.yml lists {name}, but there is no {name}.ipynb or {name}.md")
+    raise FileNotFoundError(f"_toc.yml lists {name}, but there is no {name}.ipynb, {name}.md or {name}.rst")
 
 
 def stage_sources(src_dir: Path, config: dict[str, Any]) -> dict[str, int]:

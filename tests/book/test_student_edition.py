@@ -60,7 +60,7 @@ def _soup(path: Path) -> BeautifulSoup:
 
 
 def _pages(html: Path) -> dict[str, Path]:
-    return {p.relative_to(html).as_posix(): p for p in sorted(html.glob("book/*.html"))}
+    return {p.relative_to(html).as_posix(): p for p in sorted(html.glob("book/**/*.html"))}  # chapters and API pages
 
 
 def _require(html: Path, how: str) -> None:
