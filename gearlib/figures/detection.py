@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, demodulate, difference_signals
 from ..solvers.indicators import order_amplitudes
 from ..studies.detection import SIGNAL_LABELS, DetectionStudy
+from ..studies.pod import PodCurve
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.ticker import MaxNLocator
 
@@ -25,6 +26,15 @@ from ._tables import text_cell
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
            "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table",
            "a9095_table"]
+
+#: Short names of the signals, for table columns.
+SIGNAL_SHORT = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
+
+
+def _quotable_a9095(study: DetectionStudy, curve: PodCurve) -> float | None:
+    """The curve's a90/95, m, where a table may quote it: fitted and within the depths studied."""
+    return curve.a90_95 if curve.converged and curve.a90_95 <= study.depths[-1] else None
+
 
 #: How each indicator is written.
 INDICATOR_TITLES = {"fm0": "FM0", "fm4": "FM4", "na4": "NA4", "energy_ratio": "energy ratio",
@@ -144,7 +154,7 @@ def pod_curve_figure(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_
                 lo, hi = c.band(a)
                 ax.fill_between(a * 1e3, lo, hi, color=color, alpha=0.15, lw=0)
                 ax.plot(a * 1e3, c.pod(a), color=color, ls=ls, lw=1.4)
-                if c.a90_95 <= study.depths[-1]:
+                if _quotable_a9095(study, c) is not None:
                     ax.axvline(c.a90_95 * 1e3, color=color, ls=ls, lw=1.0, ymax=0.3)
         ax.axhline(0.9, color="black", ls=":", lw=1.0)
         ax.set_ylim(-0.03, 1.03)
@@ -161,11 +171,10 @@ def pod_table(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
     thresholds, and the false-alarm rate measured on the independent healthy gears with its exact 95 %
     interval (%). "--": no a90/95 within the depths studied (no fit, or a bound beyond the deepest)."""
     rows = ["| signal | $\\mu_0$ | $a_{90}$ (mm) | $a_{90/95}$ (mm) | false alarms (%) |", "| --- | ---: | ---: | ---: | ---: |"]
-    top = study.depths[-1]
     for sig in signals:
         for i in (range(study.mu0.size) if mu_indices is None else mu_indices):
             c = study.pod_curve(sig, None, i)
-            ok = c.converged and c.a90_95 <= top
+            ok = _quotable_a9095(study, c) is not None
             rate, (lo, hi) = study.false_alarm_check(sig, None, i)
             a90 = f"{c.a90 * 1e3:.2f}" if ok else "--"
             a95 = f"{c.a90_95 * 1e3:.2f}" if ok else "--"
@@ -181,8 +190,7 @@ def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = 
     study's; each study must hold them). "--": none within the depths studied."""
     first = next(iter(studies.values()))
     mus = list(first.mu0 if mu0 is None else mu0)
-    names = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
-    cols = [f"{names.get(sg, sg)}, $\\mu_0$ = {m:g}" for sg in signals for m in mus]
+    cols = [f"{SIGNAL_SHORT[sg]}, $\\mu_0$ = {m:g}" for sg in signals for m in mus]
     rows = [f"| | {' | '.join(cols)} |", "| --- |" + " ---: |" * len(cols)]
     for label, st in studies.items():
         at = [np.flatnonzero(np.isclose(st.mu0, m)) for m in mus]
@@ -191,8 +199,8 @@ def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = 
         cells = []
         for sg in signals:
             for i in (int(a[0]) for a in at):
-                c = st.pod_curve(sg, None, i)
-                cells.append(f"{c.a90_95 * 1e3:.2f}" if c.converged and c.a90_95 <= st.depths[-1] else "--")
+                a = _quotable_a9095(st, st.pod_curve(sg, None, i))
+                cells.append("--" if a is None else f"{a * 1e3:.2f}")
         rows.append(f"| {text_cell(label)} | " + " | ".join(cells) + " |")
     return "\n".join(rows)
 

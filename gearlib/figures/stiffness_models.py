@@ -17,6 +17,7 @@ from ..studies.detection import DetectionStudy
 from ..studies.stiffness_models import StiffnessModelComparison
 from ._style import COLORS, FIGURE_WIDTH_IN, LABELS, OKABE_ITO, figure_legend, new_figure, styled
 from ._tables import text_cell
+from .detection import SIGNAL_SHORT
 
 __all__ = ["stiffness_models_figure", "stiffness_model_presets_table", "stiffness_model_table",
            "detection_by_model_table"]
@@ -86,8 +87,7 @@ def detection_by_model_table(studies: Mapping[str, DetectionStudy], signals: Seq
     and signal x mu0 (columns); "--": not found up to the deepest depth studied."""
     first = next(iter(studies.values()))
     mus = first.mu0
-    names = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
-    cols = [f"{names.get(s, s)}, $\\mu_0$ = {m:g}" for s in signals for m in mus]
+    cols = [f"{SIGNAL_SHORT[s]}, $\\mu_0$ = {m:g}" for s in signals for m in mus]
     lines = [f"| model | {' | '.join(cols)} |", "| --- |" + " ---: |" * len(cols)]
     for key, st in studies.items():
         if not np.array_equal(st.mu0, mus):
