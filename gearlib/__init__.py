@@ -128,7 +128,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                              "DIAGNOSTIC_INDICATORS", "moment_kurtosis"),
     # the studies
     ".studies.parallel": ("map_points",),
-    ".studies.comparison": ("balance_load", "FrictionComparison", "friction_comparison", "DampingStudy",
+    ".studies.comparison": ("balance_load", "FrictionComparison", "friction_comparison", "steady_response", "DampingStudy",
                             "damping_study", "DAMPING_FORMS", "SMOOTH_PANELS"),
     ".studies.modal_studies": ("MeanSystemResponse", "mean_system_response", "StiffnessScan",
                                "bearing_stiffness_scan"),
@@ -142,7 +142,8 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     ".studies.forensics": ("FrictionLoads", "friction_loads", "FrictionBound", "friction_bound",
                            "FrictionStability", "friction_stability", "StabilityBorder", "stability_border",
                            "BoundOverInputs", "bound_over_inputs"),
-    ".studies.reconstruction": ("Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "MATCH_FACTOR", "Reconstruction",
+    ".studies.reconstruction": ("Hypothesis", "HYPOTHESES", "READINGS", "RUNS", "FRICTION_ONLY_FIELDS", "HELD_OUT",
+                                "SCORED", "QUANTITIES", "FINGERPRINT", "MATCH_FACTOR", "Reconstruction",
                                 "reconstruct", "reconstruction_search", "fingerprint", "response_summary", "printed_x_acceleration",
                                 "BEST_RECONSTRUCTION", "X_CONTROL_LIMIT", "best_reconstruction"),
     ".studies.cracked_tooth": ("CrackedMesh", "cracked_mesh", "CrackSweep", "crack_depth_sweep", "crack_indicators",

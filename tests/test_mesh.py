@@ -71,6 +71,23 @@ def test_mesh_damping_follows_the_stiffness_wave(params):
     assert c_double / c_single == pytest.approx(np.sqrt(2.0), rel=1e-12)
 
 
+def test_eq8_per_pair_damping_rules_by_hand(params):
+    """Eq. (8) read literally, n pairs each carrying a force: the summed damping with each pair's own
+    k_pair ('pair': n 2 zeta sqrt(k_pair m_e)) and with the mesh stiffness n k_pair ('mesh':
+    n 2 zeta sqrt(n k_pair m_e)), in single (n = 1) and double (n = 2) contact."""
+    g = gear_geometry(params)
+    T = g.mesh_period
+    one = 2 * params.zeta_mesh * np.sqrt(params.k_pair * g.equivalent_mass)
+    t = np.array([0.01, 0.99]) * T  # double, then single contact
+    pair = params.replace(mesh_force_form="per-pair-sum")
+    mesh = pair.replace(per_pair_damping="mesh")
+    np.testing.assert_allclose(mesh_stiffness(t, pair), [4 * params.k_pair, params.k_pair], rtol=1e-15)
+    np.testing.assert_allclose(mesh_damping(t, pair), [2 * one, one], rtol=1e-12)
+    np.testing.assert_allclose(mesh_damping(t, mesh), [2 * np.sqrt(2) * one, one], rtol=1e-12)
+    with pytest.raises(ValueError, match="per_pair_damping='mesh' applies only with mesh_force_form='per-pair-sum'"):
+        params.replace(per_pair_damping="mesh")
+
+
 def test_as_printed_damping(params):
     # Eq. (12) as printed, with Table 1's numbers by hand: I_p + I_g = 1.0299e-3 kg m^2, K_m = 2e7 N/m,
     # C_m = 2 x 0.1 x sqrt(2e7 x 1.0299e-3) = 28.70 N s/m.

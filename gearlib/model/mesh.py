@@ -117,10 +117,19 @@ def mesh_damping_coefficient(k_mesh: ArrayLike, p: GearParameters) -> NDArray[np
     ``damping_form="equivalent-mass"``: C_m = 2 zeta sqrt(K_m m_e), the critical damping of the
     torsional mesh mode scaled by zeta. ``"as-printed"``: Eq. (12), C_m = 2 zeta sqrt(K_m (I_p + I_g)),
     which mixes units (kg m^2 for kg) and gives about 14 times less damping here.
+
+    With ``mesh_force_form="per-pair-sum"`` ``k_mesh`` is the summed stiffness n^2 k_pair, and
+    ``per_pair_damping`` says how the n pairs' damping adds up: ``"pair"``, n times the damping of
+    k_pair, which is the formula above at n^2 k_pair; ``"mesh"``, n times that of the mesh stiffness
+    n k_pair, sqrt(n) = (k_mesh / k_pair)^(1/4) times more.
     """
     g = gear_geometry(p)
     mass = g.equivalent_mass if p.damping_form == "equivalent-mass" else g.I_p + g.I_g
-    return 2.0 * p.zeta_mesh * np.sqrt(np.asarray(k_mesh, dtype=float) * mass)
+    k = np.asarray(k_mesh, dtype=float)
+    c = 2.0 * p.zeta_mesh * np.sqrt(k * mass)
+    if p.mesh_force_form == "per-pair-sum" and p.per_pair_damping == "mesh":
+        c = c * (k / p.k_pair) ** 0.25
+    return c
 
 
 @takes_model

@@ -42,7 +42,13 @@ paper's model as read in MODEL-NOTES: equal load sharing, exact sign, nominal sl
 * ``mesh_force_form`` -- ``"shared"``: one mesh force N = K_m delta + C_m d(delta)/dt for all pairs
   together (the tooth pairs share it). ``"per-pair-sum"``: Eq. (8) read literally -- every pair in
   contact carries N_i = K_m delta + C_m d(delta)/dt with the *mesh* stiffness K_m, and the equations
-  get their sum: the stiffness is n^2 k_pair (4 k_pair in double contact) and the damping follows it.
+  get their sum: the stiffness is n^2 k_pair (4 k_pair in double contact).
+* ``per_pair_damping`` -- with ``"per-pair-sum"`` only, how each pair's share of the summed damping is
+  formed from ``zeta_mesh``: ``"pair"`` (the default) gives every pair in contact the damping of its own
+  stiffness, 2 zeta sqrt(k_pair m_e), so the sum is n 2 zeta sqrt(k_pair m_e), the damping of the summed
+  stiffness n^2 k_pair; ``"mesh"`` gives every pair the whole C_m of Eq. (12) at the mesh stiffness
+  K_m = n k_pair, so the sum is n 2 zeta sqrt(n k_pair m_e), sqrt(n) times more. Eq. (8) read literally
+  allows both.
 * ``sliding_pinion_speed_scale`` -- 1 for V_s = rho_p omega_p - rho_g omega_g; another value multiplies
   omega_p in V_s only (60 / (2 pi) if the pinion's speed were used in rpm): friction then switches
   sign where that V_s vanishes, off the pitch point, or never.
@@ -129,6 +135,9 @@ class GearParameters:
         Factor on both friction torque arms (1: the geometry's), dimensionless.
     mesh_force_form : {"shared", "per-pair-sum"}
         How the tooth pairs' forces enter (see module docstring).
+    per_pair_damping : {"pair", "mesh"}
+        With ``mesh_force_form="per-pair-sum"``, whether each pair's damping comes from its own
+        stiffness or from the mesh stiffness (see module docstring); must stay ``"pair"`` otherwise.
     sliding_pinion_speed_scale : float
         Factor on omega_p in the sliding velocity (1: the kinematics), dimensionless.
     friction_direction : {"off-line", "along-line"}
@@ -160,6 +169,7 @@ class GearParameters:
     sliding_velocity_source: Literal["nominal", "actual"] = "nominal"
     friction_arm_scale: float = 1.0
     mesh_force_form: Literal["shared", "per-pair-sum"] = "shared"
+    per_pair_damping: Literal["pair", "mesh"] = "pair"
     sliding_pinion_speed_scale: float = 1.0
     friction_direction: Literal["off-line", "along-line"] = "off-line"
 
@@ -175,6 +185,10 @@ class GearParameters:
                     )
                 continue
             _check_number(f.name, value, spec)
+        if self.per_pair_damping != "pair" and self.mesh_force_form != "per-pair-sum":
+            raise ValueError(f"per_pair_damping={self.per_pair_damping!r} applies only with "
+                             "mesh_force_form='per-pair-sum' (the shared mesh force has one damping); "
+                             "valid with 'shared': 'pair'")
         self._check_geometry()
 
     def _check_geometry(self) -> None:
@@ -281,6 +295,7 @@ _SPECS: dict[str, dict[str, Any]] = {
     "sliding_velocity_source": {"choices": ("nominal", "actual")},
     "friction_arm_scale": {"type": float, **_positive(0.0, 1.0e4, closed_lo=True)},
     "mesh_force_form": {"choices": ("shared", "per-pair-sum")},
+    "per_pair_damping": {"choices": ("pair", "mesh")},
     "sliding_pinion_speed_scale": {"type": float, **_positive(0.0, 1.0e3)},
     "friction_direction": {"choices": ("off-line", "along-line")},
 }

@@ -23,7 +23,7 @@ from ..solvers.periodic import ParametricInstabilityError, periodic_steady_state
 from ..solvers.response import Response
 from .parallel import map_points
 
-__all__ = ["balance_load", "FrictionComparison", "friction_comparison", "DampingStudy", "damping_study",
+__all__ = ["balance_load", "FrictionComparison", "friction_comparison", "steady_response", "DampingStudy", "damping_study",
            "DAMPING_FORMS", "SMOOTH_PANELS"]
 
 
@@ -75,15 +75,36 @@ class FrictionComparison:
 SMOOTH_PANELS = 64
 
 
-def friction_comparison(model: GearSystem | GearParameters, *, t_end: float = 0.04) -> FrictionComparison:
-    """Solve a model (or parameter set) without (mu0 = 0) and with friction.
+def steady_response(model: GearSystem | GearParameters, *, t_end: float = 0.04) -> tuple[Response, str]:
+    """The steady state of one model (or parameter set), by the method its friction law allows, and
+    that method's name.
 
     Linear models use an exact periodic solver: the mesh-period solver where the friction factors are
-    piecewise affine (the exact sign), the revolution solver with :data:`SMOOTH_PANELS` panels per
-    period where the sign is regularised on the nominal sliding velocity (smooth, but still linear
-    time-periodic). The actual sliding velocity makes the model nonlinear: it is integrated in time
-    (LSODA from equilibrium for ``t_end`` s, 64 samples per mesh period, steady part the last 20 mesh
-    periods).
+    piecewise affine (the exact sign; ``"periodic"``), the revolution solver with
+    :data:`SMOOTH_PANELS` panels per period where the sign is regularised on the nominal sliding
+    velocity (smooth, but still linear time-periodic; ``"periodic (smooth)"``). The actual sliding
+    velocity makes the model nonlinear: it is integrated in time (LSODA from equilibrium for ``t_end``
+    s, 64 samples per mesh period, steady part the last 20 mesh periods; ``"time integration"``).
+
+    Raises :class:`~gearlib.solvers.periodic.ParametricInstabilityError` if it has no stable steady state.
+    """
+    p = as_parameters(model)
+    if p.friction_is_piecewise_affine:
+        return periodic_steady_state(p), "periodic"
+    if p.sliding_velocity_source == "nominal":
+        from ..model.revolution_mesh import paper_revolution_mesh
+        from ..solvers.revolution import revolution_steady_state
+
+        return revolution_steady_state(paper_revolution_mesh(p), panels_per_period=SMOOTH_PANELS), "periodic (smooth)"
+    from ..solvers.simulation import simulate
+
+    return simulate(p, t_end=t_end, method="LSODA", rtol=1e-7, samples_per_period=64), "time integration"
+
+
+def friction_comparison(model: GearSystem | GearParameters, *, t_end: float = 0.04) -> FrictionComparison:
+    """Solve a model (or parameter set) without (mu0 = 0) and with friction, each by
+    :func:`steady_response` with the method of the friction law *with* friction (so that both cases
+    are solved alike).
 
     Raises :class:`~gearlib.solvers.periodic.ParametricInstabilityError` if either has no stable steady state.
 
@@ -95,22 +116,10 @@ def friction_comparison(model: GearSystem | GearParameters, *, t_end: float = 0.
     0.998
     """
     p = as_parameters(model)
-    if p.friction_is_piecewise_affine:
-        return FrictionComparison(p, periodic_steady_state(p.replace(mu0=0.0)), periodic_steady_state(p), "periodic")
-    if p.sliding_velocity_source == "nominal":
-        from ..model.revolution_mesh import paper_revolution_mesh
-        from ..solvers.revolution import revolution_steady_state
-
-        def smooth(q: GearParameters) -> Response:
-            return revolution_steady_state(paper_revolution_mesh(q), panels_per_period=SMOOTH_PANELS)
-
-        return FrictionComparison(p, smooth(p.replace(mu0=0.0)), smooth(p), "periodic (smooth)")
-    from ..solvers.simulation import simulate
-
-    def run(q: GearParameters) -> Response:
-        return simulate(q, t_end=t_end, method="LSODA", rtol=1e-7, samples_per_period=64)
-
-    return FrictionComparison(p, run(p.replace(mu0=0.0)), run(p), "time integration")
+    with_, method = steady_response(p, t_end=t_end)
+    # mu0 = 0 keeps the friction law's fields, hence the method: both cases solved the same way.
+    without, _ = steady_response(p.replace(mu0=0.0), t_end=t_end)
+    return FrictionComparison(p, without, with_, method)
 
 
 # --- damping -------------------------------------------------------------------------------------

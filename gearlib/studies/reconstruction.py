@@ -1,21 +1,35 @@
-"""What might the paper have computed? Hypotheses, each run with and without friction and scored.
+"""What might the paper have computed? Readings of its model, each in one run or both, scored.
 
-Each hypothesis is a way the paper's MATLAB code could differ from the model as derived: an equation
+Each *reading* is a way the paper's MATLAB code could differ from the model as derived: an equation
 read as printed, a unit slip, a different load sharing, another plotted quantity, a start-up transient
 instead of the steady state. Each is a field of :class:`~gearlib.model.parameters.GearParameters` or
-a choice of what is read off the response -- never a copy of the model. Each runs without (mu0 = 0)
-and with the paper's mu0 = 0.1, and is scored against the paper's *fingerprint*: numbers that do not
-depend on the unreported unit of its amplitudes (ratios), in two groups --
+a choice of what is read off the response -- never a copy of the model.
+
+The paper's headline is a difference between two runs, without and with friction (mu0 = 0.1), and
+a model written in steps may have computed them with two codes: the friction run needs each pair's
+normal force, which the frictionless code never had. So a :class:`Hypothesis` says which run a
+reading changes (``run``): both, the friction run only, or the frictionless run only. A reading that
+changes only friction terms (:data:`FRICTION_ONLY_FIELDS`) has one variant: without friction it does
+nothing. A plotted velocity is tried in both runs only: one run in m/s and the other in m/s^2 would
+make every ratio carry a unit.
+
+Each hypothesis is scored against the paper's *fingerprint*: numbers that do not depend on the
+unreported unit of its amplitudes (ratios), in two groups --
 
 * the friction effect: the Y peak ratio with / without friction (the paper: more than 2), the Y
   harmonics' ratios with / without, and X next to Y with friction;
-* the frictionless shape (the mu0 = 0 control): Y's 2x and 3x GMF and its peak next to 1x GMF
-  without friction. A hypothesis that moves these changes the model before friction enters, so its
-  friction effect cannot be credited to friction.
+* the frictionless shape: Y's 2x and 3x GMF and its peak next to 1x GMF without friction.
 
-The score is the root-mean-square of log10(ours / paper) over the group (0: the paper's numbers; 1: a
-factor of ten off on average); for the Y peak ratio, which the paper gives only as a lower bound,
-only a shortfall counts.
+:data:`HELD_OUT` numbers are set aside before the search runs: no score uses them, and the winner's
+prediction of them is reported (:attr:`Reconstruction.held_out_matched`), a check against a search
+that tries many readings fitting a few numbers by chance.
+
+The score is the root-mean-square of log10(ours / paper) over the scored numbers (0: the paper's
+numbers; 1: a factor of ten off on average); for the Y peak ratio, which the paper gives only as a
+lower bound, only a shortfall counts. Three controls say where an effect comes from
+(:class:`Reconstruction`): the frictionless run's Y peak over ours (the model changed before friction
+enters), the friction run's code at mu0 = 0 over the frictionless run (the effect needs no friction:
+it is the change of code), and X without friction over X with it.
 """
 
 from __future__ import annotations
@@ -23,7 +37,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Any
 
@@ -38,12 +52,13 @@ from ..solvers.revolution import RevolutionSteadyState
 from ..solvers.response import Response, dof_index
 from ..solvers.simulation import SimulationError, TimeResponse, simulate
 from ..solvers.spectra import harmonic_amplitudes
-from .comparison import FrictionComparison, friction_comparison
+from .comparison import steady_response
 from .parallel import map_points
 
-__all__ = ["Hypothesis", "HYPOTHESES", "QUANTITIES", "FINGERPRINT", "MATCH_FACTOR", "Reconstruction", "reconstruct",
-           "reconstruction_search", "fingerprint", "response_summary", "BEST_RECONSTRUCTION",
-           "printed_x_acceleration", "X_CONTROL_LIMIT", "best_reconstruction"]
+__all__ = ["Hypothesis", "HYPOTHESES", "READINGS", "RUNS", "FRICTION_ONLY_FIELDS", "QUANTITIES", "FINGERPRINT",
+           "HELD_OUT", "SCORED", "MATCH_FACTOR", "Reconstruction", "reconstruct", "reconstruction_search",
+           "fingerprint", "response_summary", "BEST_RECONSTRUCTION", "printed_x_acceleration", "X_CONTROL_LIMIT",
+           "best_reconstruction"]
 
 #: A fingerprint number counts as matched within this factor of the paper's (the Y peak ratio, a lower
 #: bound, only when it reaches it).
@@ -51,7 +66,7 @@ MATCH_FACTOR = 1.5
 
 #: The winner of :func:`reconstruction_search` on the defaults, :func:`best_reconstruction` (a fact the
 #: tests check by running the search, so that the scorecard can show it without searching again).
-BEST_RECONSTRUCTION = "one pair only + relative motion plotted"
+BEST_RECONSTRUCTION = "Eq. 17 as printed (friction run only) + Eq. 8 per pair, full C_m (friction run only)"
 
 #: The paper shows no X response without friction (its Figs. 7 and 9); a hypothesis whose frictionless X
 #: peak is more than this share of its X peak with friction (:attr:`Reconstruction.x_control`) explains
@@ -61,6 +76,19 @@ X_CONTROL_LIMIT = 1.0 / MATCH_FACTOR
 #: What may be read off the response as "the pinion's Y (X)". ``"Eq. 17 as printed"``: the pinion's
 #: accelerations, X from Eq. (17) as printed (:func:`printed_x_acceleration`).
 QUANTITIES = ("acceleration", "velocity", "gear acceleration", "relative acceleration", "Eq. 17 as printed")
+
+#: Which run a hypothesis changes: ``"both"``, ``"with friction"`` (the friction run only: its code
+#: differs, the frictionless run is ours) or ``"without friction"`` (the frictionless run only).
+RUNS = ("both", "with friction", "without friction")
+_CASES = ("without_friction", "with_friction")
+_RUN_CASES = {"both": _CASES, "with friction": ("with_friction",), "without friction": ("without_friction",)}
+_RUN_SUFFIX = {"both": "", "with friction": " (friction run only)", "without friction": " (frictionless run only)"}
+
+#: Parameters that act only through friction: a reading changing only these leaves the frictionless
+#: run as it is, so it has no run-specific variants.
+FRICTION_ONLY_FIELDS = frozenset({"friction_torque_sign", "friction_load_sharing", "friction_sign_width",
+                                  "sliding_velocity_source", "friction_arm_scale", "sliding_pinion_speed_scale",
+                                  "friction_direction"})
 
 _ORDERS = 3
 #: Start-up transient: time integrated from rest (undeflected, at nominal speed) for this long, s.
@@ -80,6 +108,9 @@ class Hypothesis:
     quantity : what is read off as the pinion's motion (one of :data:`QUANTITIES`).
     start : ``"steady"`` (the periodic steady state, or the last 20 mesh periods of a run from static
         equilibrium) or ``"rest"`` (a run from rest, peaks and spectrum over the whole record).
+    run : which run the changes apply to (one of :data:`RUNS`); the other run is the model as derived.
+    parts : for two readings at once (:func:`reconstruction_search`'s pairs), the two, each with its
+        own run; the fields above are then unused.
     """
 
     name: str
@@ -88,10 +119,43 @@ class Hypothesis:
     change_fn: Callable[[GearParameters], dict[str, Any]] | None = None
     quantity: str = "acceleration"
     start: str = "steady"
+    run: str = "both"
+    parts: tuple["Hypothesis", ...] = ()
 
-    def parameters(self, p: GearParameters) -> GearParameters:
-        """``p`` with the hypothesis' changes."""
-        return p.replace(**self.changes, **(self.change_fn(p) if self.change_fn else {}))
+    @property
+    def readings(self) -> tuple["Hypothesis", ...]:
+        """The single readings this hypothesis is made of (itself, or its parts)."""
+        return self.parts or (self,)
+
+    def _covering(self, case: str) -> tuple["Hypothesis", ...]:
+        if case not in _CASES:
+            raise ValueError(f"case={case!r} is invalid: valid values are {', '.join(map(repr, _CASES))}")
+        return tuple(r for r in self.readings if case in _RUN_CASES[r.run])
+
+    def changes_in(self, p: GearParameters, case: str) -> dict[str, Any]:
+        """The parameter changes of the run ``case`` (``"without_friction"`` or ``"with_friction"``)."""
+        out: dict[str, Any] = {}
+        for r in self._covering(case):
+            out.update(r.changes)
+            out.update(r.change_fn(p) if r.change_fn else {})
+        return out
+
+    def parameters(self, p: GearParameters, case: str = "with_friction") -> GearParameters:
+        """``p`` with the changes of the run ``case`` (by default the friction run)."""
+        return p.replace(**self.changes_in(p, case))
+
+    def quantity_in(self, case: str) -> str:
+        """What is read off in the run ``case``."""
+        return next((r.quantity for r in self._covering(case) if r.quantity != "acceleration"), "acceleration")
+
+    def start_in(self, case: str) -> str:
+        """How the run ``case`` starts."""
+        return "rest" if any(r.start == "rest" for r in self._covering(case)) else "steady"
+
+    @property
+    def reading_names(self) -> tuple[str, ...]:
+        """The names of the readings without their run (``"Eq. 8 per pair"`` for each run of it)."""
+        return tuple(r.name[: len(r.name) - len(_RUN_SUFFIX[r.run])] for r in self.readings)
 
 
 def _arms_with_pitch_radii(p: GearParameters) -> dict[str, Any]:
@@ -102,15 +166,19 @@ def _h(name: str, description: str, changes: dict[str, Any] | None = None, **kw:
     return Hypothesis(name, description, dict(changes or {}), **kw)
 
 
-#: The hypotheses, by name.
-HYPOTHESES: dict[str, Hypothesis] = {h.name: h for h in (
+#: The readings, by name, each applied to both runs.
+READINGS: dict[str, Hypothesis] = {h.name: h for h in (
     _h("ours", "the model as derived: equal load sharing, dissipative signs, equivalent-mass damping"),
     _h("Eq. 14 as printed", "the gear's friction torque with the sign printed in Eq. (14)",
        {"friction_torque_sign": "as-printed"}),
     _h("Eq. 12 as printed", "mesh damping 2 zeta sqrt(K_m (I_p + I_g)), Eq. (12) in SI numbers",
        {"damping_form": "as-printed"}),
-    _h("Eq. 8 per pair", "Eq. (8) read literally: each pair carries K_m delta + C_m d(delta)/dt, summed",
+    _h("Eq. 8 per pair", "Eq. (8) read literally: each pair carries K_m delta + C_m d(delta)/dt, summed; each "
+       "pair's damping from its own stiffness (gearlib's per_pair_damping='pair')",
        {"mesh_force_form": "per-pair-sum"}),
+    _h("Eq. 8 per pair, full C_m", "Eq. (8) read literally, each pair carrying the whole C_m of the mesh "
+       "stiffness: sqrt(n) times the damping of 'Eq. 8 per pair'",
+       {"mesh_force_form": "per-pair-sum", "per_pair_damping": "mesh"}),
     _h("no load sharing", "each pair's friction on the whole mesh force (Eq. 9 with N for N_i)",
        {"friction_load_sharing": "full-load"}),
     _h("one pair only", "friction of the pair that entered last only, on the whole mesh force",
@@ -134,6 +202,29 @@ HYPOTHESES: dict[str, Hypothesis] = {h.name: h for h in (
        "restoring force of its own", quantity="Eq. 17 as printed"),
     _h("start-up transient", f"a run from rest over {STARTUP_SECONDS:g} s, transient included", start="rest"),
 )}
+
+
+def _has_run_variants(h: Hypothesis) -> bool:
+    """Whether the reading can apply to one run only and differ from applying it to both: it changes
+    the frictionless run, and is read in the unit both runs share (not the velocity)."""
+    if h.name == "ours" or h.quantity == "velocity":
+        return False
+    fields = set(h.changes) | set(h.change_fn(GearParameters()) if h.change_fn else ())
+    return bool(fields - FRICTION_ONLY_FIELDS) or h.quantity != "acceleration" or h.start != "steady"
+
+
+def _in_run(h: Hypothesis, run: str) -> Hypothesis:
+    where = {"with friction": "in the friction run only", "without friction": "in the frictionless run only"}[run]
+    return replace(h, name=h.name + _RUN_SUFFIX[run], description=f"{h.description}; {where}", run=run)
+
+
+#: Every single hypothesis of the search, by name: each reading of :data:`READINGS` in both runs, and
+#: in one run only where that differs (``"... (friction run only)"``, ``"... (frictionless run only)"``).
+HYPOTHESES: dict[str, Hypothesis] = {
+    h.name: h for reading in READINGS.values()
+    for h in ((reading, _in_run(reading, "with friction"), _in_run(reading, "without friction"))
+              if _has_run_variants(reading) else (reading,))
+}
 
 
 def _paper_summary() -> dict[str, Any]:
@@ -161,6 +252,13 @@ def fingerprint(summary: dict[str, Any]) -> dict[str, float]:
 FINGERPRINT: dict[str, float] = fingerprint(_paper_summary())
 _FRICTIONLESS = ("Y 2x / 1xGMF, without", "Y 3x / 1xGMF, without", "Y peak / 1xGMF, without")
 _LOWER_BOUND = "Y peak, with / without"
+
+#: Fingerprint numbers no score uses, set aside before the search with run-specific readings ran: X's
+#: falling harmonics next to Y, and Y's third harmonic without friction (a level the readings that
+#: leave the frictionless run alone cannot move). The winner's prediction of them is the held-out test.
+HELD_OUT: tuple[str, ...] = ("X / Y 2xGMF, with", "X / Y 3xGMF, with", "Y 3x / 1xGMF, without")
+#: The fingerprint numbers the scores use.
+SCORED: tuple[str, ...] = tuple(k for k in FINGERPRINT if k not in HELD_OUT)
 
 
 def _log_errors(values: dict[str, float]) -> dict[str, float]:
@@ -266,13 +364,19 @@ def _peak_and_harmonics(r: Response, quantity: str, axis: str, whole_record: boo
 
 
 def response_summary(without: Response, with_: Response, quantity: str = "acceleration",
-                     whole_record: bool = False) -> dict[str, Any]:
+                     whole_record: bool = False, *, quantity_without: str | None = None) -> dict[str, Any]:
     """The with/without summary the scorecard reads: peaks and 1-3 x GMF of Y and X (of a time
-    integration's whole record with ``whole_record``, else of its last 20 mesh periods)."""
-    if quantity not in QUANTITIES:
-        raise ValueError(f"quantity={quantity!r} is invalid: valid values are {', '.join(QUANTITIES)}")
-    return {case: {f"{axis}_p": _peak_and_harmonics(r, quantity, axis, whole_record) for axis in ("y", "x")}
-            for case, r in (("without_friction", without), ("with_friction", with_))}
+    integration's whole record with ``whole_record``, else of its last 20 mesh periods).
+
+    ``quantity`` is read off both runs, or off the friction run only where ``quantity_without`` names
+    what the frictionless run reads (a hypothesis that changes one run only).
+    """
+    quantity_without = quantity if quantity_without is None else quantity_without
+    for name, value in (("quantity", quantity), ("quantity_without", quantity_without)):
+        if value not in QUANTITIES:
+            raise ValueError(f"{name}={value!r} is invalid: valid values are {', '.join(QUANTITIES)}")
+    return {case: {f"{axis}_p": _peak_and_harmonics(r, q, axis, whole_record) for axis in ("y", "x")}
+            for case, r, q in (("without_friction", without, quantity_without), ("with_friction", with_, quantity))}
 
 
 @dataclass(frozen=True)
@@ -282,17 +386,26 @@ class Reconstruction:
     Attributes
     ----------
     hypothesis : what was assumed.
-    params : the parameters with the hypothesis' changes (and the base mu0).
-    stable : False if either case has no stable steady state (or its run blew up); the scores are
+    params : the friction run's parameters (the hypothesis' changes of that run, and the base mu0).
+    params_without : the frictionless run's parameters (mu0 = 0).
+    stable : False if either run has no stable steady state (or its run blew up); the scores are
         then inf.
-    method : "periodic", "periodic (smooth)", "time integration" or "run from rest".
+    method : "periodic", "periodic (smooth)", "time integration" or "run from rest" (of the friction
+        run; the frictionless run is solved alike, or exactly where it is ours).
     summary : peaks and 1-3 x GMF of Y and X without and with friction, in the units of the quantity.
     values : the fingerprint of ``summary``.
-    errors : |log10(ours / paper)| per fingerprint number.
-    control : Y peak without friction of this hypothesis over that of ``"ours"`` (1: the hypothesis
-        needs friction to act; otherwise it changes the model before friction enters).
+    errors : |log10(ours / paper)| per fingerprint number (held-out numbers included).
+    control : the frictionless run's Y peak (the pinion's acceleration, whatever is plotted) over that
+        of ``"ours"``: 1 where the hypothesis leaves the model alone before friction enters.
+    code_control : the friction run's *code* at mu0 = 0, read as the friction run is, over the
+        frictionless run (Y peaks): 1 where the two runs differ only by friction; near the Y peak
+        ratio, the effect needs no friction -- the change of code makes it.
     x_control : X peak without friction over X peak with it (0, as in the paper and ours: the X
         response needs friction; near 1, it does not come from friction).
+    x_code_control : the friction run's code at mu0 = 0 over the friction run (X peaks): near 1, the
+        friction run's X would be there without friction.
+    bearings : the bearing stiffnesses (k_bx, k_by), N/m, fitted to the paper's two frequencies on the
+        frictionless run's model and used in both runs (None: the base parameters' bearings).
     note : why it is unstable, if it is.
     """
 
@@ -306,28 +419,45 @@ class Reconstruction:
     control: float
     x_control: float = math.nan
     note: str = ""
+    params_without: GearParameters | None = None
+    code_control: float = math.nan
+    x_code_control: float = math.nan
+    bearings: tuple[float, float] | None = None
+
+    def _within(self, keys: Sequence[str]) -> tuple[str, ...]:
+        return tuple(k for k in keys
+                     if (self.errors[k] == 0.0 if k == _LOWER_BOUND else self.errors[k] <= math.log10(MATCH_FACTOR)))
 
     @property
     def matched(self) -> tuple[str, ...]:
-        """The fingerprint numbers within :data:`MATCH_FACTOR` of the paper's (the Y peak ratio: at
-        least the paper's lower bound)."""
-        return tuple(k for k, e in self.errors.items()
-                     if (e == 0.0 if k == _LOWER_BOUND else e <= math.log10(MATCH_FACTOR)))
+        """The scored fingerprint numbers within :data:`MATCH_FACTOR` of the paper's (the Y peak ratio:
+        at least the paper's lower bound)."""
+        return self._within(SCORED)
+
+    @property
+    def held_out_matched(self) -> tuple[str, ...]:
+        """The :data:`HELD_OUT` numbers it predicts within :data:`MATCH_FACTOR`."""
+        return self._within(HELD_OUT)
 
     @property
     def friction_score(self) -> float:
-        """RMS log10 error of the friction-effect numbers."""
-        return _rms([v for k, v in self.errors.items() if k not in _FRICTIONLESS]) if self.stable else math.inf
+        """RMS log10 error of the scored friction-effect numbers."""
+        return _rms([self.errors[k] for k in SCORED if k not in _FRICTIONLESS]) if self.stable else math.inf
 
     @property
     def frictionless_score(self) -> float:
-        """RMS log10 error of the frictionless-shape numbers (the mu0 = 0 control against the paper)."""
-        return _rms([self.errors[k] for k in _FRICTIONLESS]) if self.stable else math.inf
+        """RMS log10 error of the scored frictionless-shape numbers."""
+        return _rms([self.errors[k] for k in SCORED if k in _FRICTIONLESS]) if self.stable else math.inf
 
     @property
     def score(self) -> float:
-        """RMS log10 error over the whole fingerprint."""
-        return _rms(list(self.errors.values())) if self.stable else math.inf
+        """RMS log10 error over the scored fingerprint (:data:`SCORED`)."""
+        return _rms([self.errors[k] for k in SCORED]) if self.stable else math.inf
+
+    @property
+    def held_out_score(self) -> float:
+        """RMS log10 error over the held-out numbers (:data:`HELD_OUT`)."""
+        return _rms([self.errors[k] for k in HELD_OUT]) if self.stable else math.inf
 
     @property
     def x_from_friction(self) -> bool:
@@ -341,39 +471,83 @@ def _run_from_rest(q: GearParameters) -> TimeResponse:
     return simulate(q, t_end=STARTUP_SECONDS, method="LSODA", rtol=1e-7, samples_per_period=64, initial_state=z0)
 
 
-def _solve(h: Hypothesis, q: GearParameters) -> tuple[Response, Response, str]:
-    if h.start == "rest":
-        return _run_from_rest(q.replace(mu0=0.0)), _run_from_rest(q), "run from rest"
-    c: FrictionComparison = friction_comparison(q)
-    return c.without, c.with_, c.method
+@lru_cache(maxsize=256)
+def _run(q: GearParameters, start: str) -> tuple[Response, str]:
+    # Cached: readings of what is plotted share their runs with the model they read, and every pair
+    # repeats the runs of its parts (responses are not changed by their readers).
+    return (_run_from_rest(q), "run from rest") if start == "rest" else steady_response(q)
 
 
 @lru_cache(maxsize=16)
 def _baseline_peak(p: GearParameters) -> float:
     """Our frictionless Y peak, the controls' reference: solved once per base, not per hypothesis."""
-    return friction_comparison(p.replace(mu0=0.0)).without.peak_of("y_p")
+    return steady_response(p.replace(mu0=0.0))[0].peak_of("y_p")
 
 
-def reconstruct(model: Model, hypothesis: Hypothesis | str) -> Reconstruction:
-    """Solve and score one hypothesis on the model's parameters (their mu0 is the 'with' case)."""
+@lru_cache(maxsize=32)
+def _fitted_bearings(q0: GearParameters) -> tuple[float, float]:
+    """k_bx, k_by that put the frictionless model's modes at the paper's two frequencies
+    (:func:`gearlib.studies.identification.fit_bearing_stiffness`, its default modes)."""
+    from .identification import fit_bearing_stiffness
+
+    fit = fit_bearing_stiffness(q0)
+    return fit.k_bx, fit.k_by
+
+
+def _modal_model(q: GearParameters) -> GearParameters:
+    """The parts of ``q`` the linear modal analysis sees (friction off, its fields at the defaults), so
+    that readings sharing them share one bearing fit."""
+    d = GearParameters()
+    return q.replace(mu0=0.0, **{f: getattr(d, f) for f in FRICTION_ONLY_FIELDS})
+
+
+def reconstruct(model: Model, hypothesis: Hypothesis | str, *, fit_bearings: bool = False) -> Reconstruction:
+    """Solve and score one hypothesis on the model's parameters (their mu0 is the friction run's).
+
+    ``fit_bearings``: refit the bearing stiffnesses, which the paper omits, to its two reported
+    frequencies on the hypothesis' frictionless model (modal frequencies only, never the response
+    numbers being explained), and use them in both runs.
+    """
     p = as_parameters(model)
     h = _named(hypothesis) if isinstance(hypothesis, str) else hypothesis
-    if h.quantity not in QUANTITIES or h.start not in ("steady", "rest"):
-        raise ValueError(f"hypothesis {h.name!r}: quantity must be one of {', '.join(QUANTITIES)} and start "
-                         "'steady' or 'rest'")
-    q = h.parameters(p)
+    for r in h.readings:
+        if r.quantity not in QUANTITIES or r.start not in ("steady", "rest") or r.run not in RUNS:
+            raise ValueError(f"hypothesis {r.name!r}: quantity must be one of {', '.join(QUANTITIES)}, start "
+                             f"'steady' or 'rest', and run one of {', '.join(RUNS)}")
+    q_with = h.parameters(p, "with_friction")
+    q_without = h.parameters(p, "without_friction").replace(mu0=0.0)
+    bearings = None
+    if fit_bearings:
+        bearings = _fitted_bearings(_modal_model(q_without))
+        q_with, q_without = (q.replace(k_bx=bearings[0], k_by=bearings[1]) for q in (q_with, q_without))
+    start_with, start_without = h.start_in("with_friction"), h.start_in("without_friction")
     try:
-        without, with_, method = _solve(h, q)
+        with_, method = _run(q_with, start_with)
+        code_at_zero = _run(q_with.replace(mu0=0.0), start_with)[0]
+        same = q_without == q_with.replace(mu0=0.0) and start_without == start_with
+        without = code_at_zero if same else _run(q_without, start_without)[0]
     except (ParametricInstabilityError, SimulationError) as exc:
         inf = {k: math.inf for k in FINGERPRINT}
-        return Reconstruction(h, q, False, "none", None, inf, inf, math.nan, note=str(exc).split(";")[0])
-    summary = response_summary(without, with_, h.quantity, whole_record=h.start == "rest")
+        return Reconstruction(h, q_with, False, "none", None, inf, inf, math.nan, note=str(exc).split(";")[0],
+                              params_without=q_without, bearings=bearings)
+    read = {"without_friction": (without, start_without), "with_friction": (with_, start_with)}
+    summary = {case: {f"{axis}_p": _peak_and_harmonics(r, h.quantity_in(case), axis, start == "rest")
+                      for axis in ("y", "x")} for case, (r, start) in read.items()}
+    at_zero = {f"{axis}_p": _peak_and_harmonics(code_at_zero, h.quantity_in("with_friction"), axis,
+                                                start_with == "rest")["peak"] for axis in ("y", "x")}
     values = fingerprint(summary)
-    reads_y = h.quantity in ("acceleration", "Eq. 17 as printed")  # the pinion's Y acceleration
-    control = (summary["without_friction"]["y_p"]["peak"] / _baseline_peak(p)) if reads_y else math.nan
-    x_without, x_with = (summary[case]["x_p"]["peak"] for case in ("without_friction", "with_friction"))
-    x_control = x_without / x_with if x_with > 0.0 else math.nan
-    return Reconstruction(h, q, True, method, summary, values, _log_errors(values), control, x_control)
+    y_without = _peak_and_harmonics(without, "acceleration", "y", start_without == "rest")["peak"]
+    x_without, x_with = (summary[case]["x_p"]["peak"] for case in _CASES)
+    y_run_without = summary["without_friction"]["y_p"]["peak"]
+    return Reconstruction(
+        h, q_with, True, method, summary, values, _log_errors(values),
+        control=y_without / _baseline_peak(p),
+        x_control=x_without / x_with if x_with > 0.0 else math.nan,
+        params_without=q_without,
+        code_control=at_zero["y_p"] / y_run_without if y_run_without > 0.0 else math.nan,
+        x_code_control=at_zero["x_p"] / x_with if x_with > 0.0 else math.nan,
+        bearings=bearings,
+    )
 
 
 def best_reconstruction(results: Sequence[Reconstruction]) -> Reconstruction:
@@ -385,16 +559,21 @@ def best_reconstruction(results: Sequence[Reconstruction]) -> Reconstruction:
     return min(candidates, key=lambda r: (r.score, r.hypothesis.name))
 
 
+def _fields_in(h: Hypothesis, case: str) -> set[str]:
+    return {k for r in h._covering(case) for k in (set(r.changes) | set(r.change_fn(GearParameters()) if r.change_fn else ()))}
+
+
 def _combined(a: Hypothesis, b: Hypothesis) -> Hypothesis | None:
-    """Both hypotheses at once; None where they cannot combine (two quantities, two parameter functions,
-    or the same parameter set twice)."""
-    if (a.quantity != "acceleration" and b.quantity != "acceleration") or (a.change_fn and b.change_fn) \
-            or set(a.changes) & set(b.changes):
+    """Both hypotheses at once, each in its own run; None where they cannot combine: the same reading
+    twice, two plotted quantities in one run, or one parameter set twice in one run."""
+    if set(a.reading_names) & set(b.reading_names):
         return None
-    quantity = b.quantity if a.quantity == "acceleration" else a.quantity
-    start = "rest" if "rest" in (a.start, b.start) else "steady"
-    return Hypothesis(f"{a.name} + {b.name}", f"{a.description}; {b.description}", {**a.changes, **b.changes},
-                      a.change_fn or b.change_fn, quantity, start)
+    for case in _CASES:
+        if a.quantity_in(case) != "acceleration" and b.quantity_in(case) != "acceleration":
+            return None
+        if _fields_in(a, case) & _fields_in(b, case):
+            return None
+    return Hypothesis(f"{a.name} + {b.name}", f"{a.description}; {b.description}", parts=a.readings + b.readings)
 
 
 def _named(name: str) -> Hypothesis:
@@ -405,23 +584,39 @@ def _named(name: str) -> Hypothesis:
     combined = _combined(HYPOTHESES[parts[0]], HYPOTHESES[parts[1]]) \
         if len(parts) == 2 and all(x in HYPOTHESES for x in parts) else None
     if combined is None:
-        raise ValueError(f"hypothesis {name!r} is unknown: valid names are {', '.join(HYPOTHESES)}, or two "
-                         "of them joined by ' + '")
+        raise ValueError(f"hypothesis {name!r} is unknown: valid names are those of gearlib.HYPOTHESES "
+                         f"({len(HYPOTHESES)}, e.g. {', '.join(list(HYPOTHESES)[:4])}), or two of them joined "
+                         "by ' + ' that can combine")
     return combined
 
 
 def reconstruction_search(model: Model | None = None, names: Sequence[str] | None = None, *,
-                          pairs_of_best: int = 3, executor: Executor | None = None) -> list[Reconstruction]:
-    """Every hypothesis (default :data:`HYPOTHESES`), then the pairs of the ``pairs_of_best`` best
-    single hypotheses other than ``"ours"``, ranked by score (best first).
+                          pairs_of_best: int = 4, fit_bearings: bool = False,
+                          executor: Executor | None = None) -> list[Reconstruction]:
+    """Every hypothesis (default :data:`HYPOTHESES`: each reading in both runs and in one run only),
+    then each of the ``pairs_of_best`` best single hypotheses other than ``"ours"`` paired with every
+    stable single hypothesis it can combine with, ranked by score (best first).
 
-    ``executor``: see :mod:`gearlib.studies.parallel`.
+    ``fit_bearings``: see :func:`reconstruct`. ``executor``: see :mod:`gearlib.studies.parallel`.
     """
     p = GearParameters() if model is None else as_parameters(model)
-    chosen = [HYPOTHESES[n] for n in (HYPOTHESES if names is None else names)]
-    singles = map_points(reconstruct, [p] * len(chosen), chosen, executor=executor)
-    ranked = sorted((r for r in singles if r.hypothesis.name != "ours" and r.stable), key=lambda r: r.score)
-    best = [r.hypothesis for r in ranked[:pairs_of_best]]
-    pairs = [c for i, a in enumerate(best) for b in best[i + 1:] if (c := _combined(a, b)) is not None]
-    combos = map_points(reconstruct, [p] * len(pairs), pairs, executor=executor)
+    if not (isinstance(pairs_of_best, int) and pairs_of_best >= 0):
+        raise ValueError(f"pairs_of_best={pairs_of_best!r} is invalid: a whole number >= 0")
+    chosen = [_named(n) for n in (HYPOTHESES if names is None else names)]
+    fit = [fit_bearings] * len(chosen)
+    singles = map_points(_reconstruct_point, [p] * len(chosen), chosen, fit, executor=executor)
+    ranked = [r.hypothesis for r in sorted((r for r in singles if r.hypothesis.name != "ours" and r.stable),
+                                           key=lambda r: (r.score, r.hypothesis.name))]
+    pairs, seen = [], set()
+    for i, a in enumerate(ranked[:pairs_of_best]):
+        for b in ranked:
+            key = frozenset((a.name, b.name))
+            if b is not a and key not in seen and (c := _combined(a, b) if ranked.index(b) > i else _combined(b, a)):
+                seen.add(key)
+                pairs.append(c)
+    combos = map_points(_reconstruct_point, [p] * len(pairs), pairs, [fit_bearings] * len(pairs), executor=executor)
     return sorted(list(singles) + list(combos), key=lambda r: (r.score, r.hypothesis.name))
+
+
+def _reconstruct_point(p: GearParameters, h: Hypothesis, fit_bearings: bool) -> Reconstruction:
+    return reconstruct(p, h, fit_bearings=fit_bearings)
