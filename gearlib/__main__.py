@@ -96,18 +96,24 @@ def _table(data: dict[str, Any]) -> str:
             h = " ".join(f"{x:7.1f}" for x in r["harmonics"])
             hp = " ".join(f"{x:g}" for x in q["harmonics"])
             lines.append(f"  {case:17s} {dof}: {r['peak']:8.1f} | {h}   ({q['peak']:g} | {hp})")
-    lines.append("Scorecard: quantity | paper | ours | ratio | verdict (by basis: only independent rows are predictions)")
+    recon = data["reconstruction"]
+    lines.append("Scorecard: quantity | paper | ours | ratio | verdict | best reconstruction | its verdict")
+    lines.append("  (by basis: only independent rows are predictions; the reconstruction is")
+    lines.append(f"  '{recon['name']}', see the chapter 'What the paper computed')")
     from .studies.scorecard import BASES
 
+    width = max(len(r["quantity"]) for r in data["scorecard"])
     for basis in BASES:
         lines.append(f" {basis}")
         for row in (r for r in data["scorecard"] if r["basis"] == basis):
             ratio = "-" if row["ratio"] is None else f"{row['ratio']:.3g}"
-            lines.append(f"  {row['quantity'][:48]:48s} {row['paper']:9.4g} {row['ours']:9.4g} {ratio:>6s}  "
-                         f"{row['verdict']}")
+            line = f"  {row['quantity']:{width}s} {row['paper']:9.4g} {row['ours']:9.4g} {ratio:>6s}  {row['verdict']:14s}"
+            if "reconstruction" in row:
+                line += f" {row['reconstruction']:9.4g}  {row['reconstruction_verdict']}"
+            lines.append(line.rstrip())
     lines.append("Figures: paper figure -> chapter (computed verdict)")
     for f in data["figures"]:
-        lines.append(f"  Fig. {f['figure']:3s} {f['shows'][:46]:46s} -> {f['chapter']} ({f['shape']})")
+        lines.append(f"  Fig. {f['figure']:3s} {f['shows']} -> {f['chapter']} ({f['shape']})")
     return "\n".join(lines)
 
 

@@ -4,7 +4,7 @@ import sys
 
 import pytest
 
-from gearlib import PARAMETER_NAMES, GearParameters
+from gearlib import BEST_RECONSTRUCTION, PARAMETER_NAMES, GearParameters, reconstruct
 from gearlib.__main__ import main
 
 
@@ -57,6 +57,33 @@ def test_bad_set_exits_2_with_one_line(arg, word):
 def test_table_output():
     out = run("scorecard")
     assert out.returncode == 0 and "contact ratio" in out.stdout and "921.5" in out.stdout
+    # no label is cut, and the response rows carry the reconstruction's value and verdict
+    for row in score_rows_default():
+        assert row.quantity in out.stdout
+    line = next(x for x in out.stdout.splitlines() if x.strip().startswith("Y 2xGMF with friction"))
+    best = reconstruct(GearParameters(), BEST_RECONSTRUCTION)
+    value = best.summary["with_friction"]["y_p"]["harmonics"][1]
+    assert line.split()[-2:] == [f"{value:.4g}", "reproduced"]  # the reconstruction's value and verdict
+    assert BEST_RECONSTRUCTION in out.stdout
+
+
+def score_rows_default():
+    from gearlib import score_rows
+
+    return score_rows()
+
+
+def test_the_json_rows_carry_the_best_reconstruction(data):
+    best = reconstruct(GearParameters(), BEST_RECONSTRUCTION)
+    rows = {r["key"]: r for r in data["scorecard"]}
+    assert rows["y_2gmf_with"]["reconstruction"] == pytest.approx(best.summary["with_friction"]["y_p"]["harmonics"][1],
+                                                                 rel=1e-12)
+    assert rows["x_peak_with"]["reconstruction"] == pytest.approx(best.summary["with_friction"]["x_p"]["peak"], rel=1e-12)
+    assert rows["y_peak_ratio"]["reconstruction_verdict"] == "reproduced"  # 2.2, more than the paper's 2
+    assert all(("reconstruction" in r) == r["key"].startswith(("y_", "x_")) for r in data["scorecard"])
+    recon = data["reconstruction"]
+    assert recon["name"] == BEST_RECONSTRUCTION and recon["score"] == pytest.approx(best.score, rel=1e-12)
+    assert set(recon["held_out_matched"]) <= set(recon["held_out"]) and recon["code_control"] > 2.0
 
 
 # --- python -m gearlib figures -------------------------------------------------------------------

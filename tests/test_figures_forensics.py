@@ -29,13 +29,18 @@ def test_the_bound_figure_draws_the_bound_and_the_exact_ratio(bound):
 
 
 def test_the_stability_figure_draws_the_border_and_the_approach():
-    s = gl.friction_stability(P, np.linspace(0.02, 0.9, 5), np.geomspace(1, 500, 5))
+    # a grid of 5 friction coefficients by 4 arm scales: a transposed result could not pass
+    s = gl.friction_stability(P, np.linspace(0.02, 0.9, 5), np.geomspace(1, 500, 4))
+    assert s.spectral_radius.shape == (5, 4) and s.border_scale.shape == (5,)
     b = gl.stability_border(P, fractions=(0.5, 0.9))
     fig = gf.friction_stability_figure(s, b)
     top, bottom = fig.axes[:2]
     border_line = next(ln for ln in top.get_lines() if "scale =" in ln.get_label())
     x, y = border_line.get_data()
     np.testing.assert_allclose(x * y, b.product, rtol=1e-12)
+    found = next(ln for ln in top.get_lines() if "root-found" in ln.get_label())
+    np.testing.assert_allclose(found.get_xdata(), s.border_scale[np.isfinite(s.border_scale)])
+    np.testing.assert_allclose(found.get_xdata() * found.get_ydata(), b.product, rtol=1e-4)
     approach = bottom.get_lines()[0]
     np.testing.assert_allclose(approach.get_xdata(), b.products / b.product)
     np.testing.assert_allclose(approach.get_ydata(), b.peak_ratio)
@@ -45,15 +50,21 @@ def test_the_stability_figure_draws_the_border_and_the_approach():
 
 def test_the_tables_quote_the_results():
     ours, pair = gl.reconstruct(P, "ours"), gl.reconstruct(P, "one pair only")
-    ranked = gf.reconstruction_table([pair, ours])
-    assert "| 1 | one pair only | periodic |" in ranked
-    assert f"{ours.score:.2f} ({ours.friction_score:.2f}; {ours.frictionless_score:.2f})" in ranked
+    ranked = gf.reconstruction_table([pair, ours]).splitlines()
+    header = [c.strip() for c in ranked[0].strip("|").split("|")]
+    assert len(header) == 11 and all(len(line.strip("|").split("|")) == 11 for line in ranked)
+    cells = dict(zip(header, (c.strip() for c in ranked[3].strip("|").split("|"))))  # ours, second
+    assert cells["hypothesis"] == "ours" and cells["score"] == f"{ours.score:.2f}"
+    assert cells["friction"] == f"{ours.friction_score:.2f}" and cells["held out"] == f"{ours.held_out_score:.2f}"
+    assert cells[f"matched (of {len(gl.SCORED)})"] == str(len(ours.matched))
+    assert cells["code at μ0 = 0"] == "1.00" and cells["X without / with"] == "0.00"
     unstable = gf.reconstruction_table([gl.reconstruct(P, "arms in mm")])
-    assert "| no steady state | -- |" in unstable
-    fp = gf.fingerprint_table([ours, pair]).splitlines()
-    assert len(fp) == 2 + len(gl.FINGERPRINT)
+    assert "| 1 | arms in mm | -- | -- |" in unstable
+    fp = gf.fingerprint_table([ours, pair], ["ours", "one pair"]).splitlines()
+    assert len(fp) == 2 + len(gl.FINGERPRINT) and "| ours | one pair |" in fp[0]
     row = next(line for line in fp if line.startswith("| Y 2x / 1xGMF, without"))
     assert f"{ours.values['Y 2x / 1xGMF, without']:.3g}" in row
+    assert sum("(held out)" in line for line in fp) == len(gl.HELD_OUT)
     rows = [r for r in gl.score_rows(P) if r.key.startswith(("y_", "x_"))]
     side = gf.reconstruction_scorecard_table(rows, gl.score_rows(pair.params, pair.summary), pair.hypothesis.name)
     assert len(side.splitlines()) == 2 + len(rows)
@@ -61,3 +72,21 @@ def test_the_tables_quote_the_results():
         gf.reconstruction_table([])
     with pytest.raises(ValueError, match="bound must be a FrictionBound"):
         gf.friction_bound_figure(None)  # type: ignore[arg-type]
+
+
+def test_the_fingerprint_figure_draws_each_number_where_it_is():
+    ours, pair = gl.reconstruct(P, "ours"), gl.reconstruct(P, "Eq. 17 as printed (friction run only)")
+    fig = gf.fingerprint_figure([ours, pair], ["ours", "Eq. 17"])
+    ax = fig.axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    keys = list(gl.FINGERPRINT)
+    np.testing.assert_allclose(lines["paper"].get_xdata(), [gl.FINGERPRINT[k] for k in keys])
+    x = lines["Eq. 17"].get_xdata()
+    np.testing.assert_allclose(x, [pair.values[k] if pair.values[k] > 0 else np.nan for k in keys])
+    labels = {float(t.get_position()[1]): t.get_text() for t in ax.get_yticklabels()}
+    # the first number is the top row, its marker on that row; the held-out rows say so
+    assert labels[max(labels)] == gf.forensics.FINGERPRINT_SHORT[keys[0]] and sum(t.startswith("* ") for t in labels.values()) == len(gl.HELD_OUT)
+    assert lines["paper"].get_ydata()[0] == max(labels)
+    assert ax.get_xscale() == "log"
+    with pytest.raises(ValueError, match="one label per result"):
+        gf.fingerprint_figure([ours], ["a", "b"])

@@ -70,6 +70,9 @@ def test_verdict_rules():
     # the friction effect must go the paper's way
     assert verdict(527.0, 500.0, paper_base=326.0, ours_base=510.0) == "not reproduced"
     assert verdict(527.0, 500.0, paper_base=326.0, ours_base=300.0) == "reproduced"
+    # "more than 2": any value from 2 up is reproduced, less is judged as before
+    assert verdict(2.0, 2.9, lower_bound=True) == verdict(2.0, 2.0, lower_bound=True) == "reproduced"
+    assert verdict(2.0, 1.5, lower_bound=True) == "qualitative" and verdict(2.0, 2.9) == "qualitative"
 
 
 def test_every_figure_has_a_chapter():

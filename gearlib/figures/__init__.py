@@ -25,6 +25,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                   "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView",
                   "pod_curve_figure", "pod_table", "a9095_table"),
     "forensics": ("friction_bound_figure", "friction_stability_figure", "reconstruction_table", "fingerprint_table",
+                  "fingerprint_figure",
                   "reconstruction_scorecard_table"),
     "friction": ("friction_arms_figure", "sliding_velocity_figure", "friction_force_torque_figure", "friction_power_figure", "friction_summary_figure"),
     "geometry": ("parameter_table", "geometry_table", "design_table", "meshing_schematic"),

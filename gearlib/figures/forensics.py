@@ -15,13 +15,13 @@ from matplotlib.figure import Figure
 
 from ..paper import FRICTION_PEAK_FACTOR
 from ..studies.forensics import FrictionBound, FrictionStability, StabilityBorder
-from ..studies.reconstruction import FINGERPRINT, Reconstruction
+from ..studies.reconstruction import FINGERPRINT, HELD_OUT, MATCH_FACTOR, SCORED, Reconstruction
 from ..studies.scorecard import ScoreRow
 from ._style import COLORS, FIGURE_WIDTH_IN, OKABE_ITO, figure_legend, log_axis, new_figure, styled
 from ._tables import number_cell, text_cell
 
 __all__ = ["friction_bound_figure", "friction_stability_figure", "reconstruction_table", "fingerprint_table",
-           "reconstruction_scorecard_table"]
+           "fingerprint_figure", "reconstruction_scorecard_table"]
 
 
 @styled
@@ -50,30 +50,41 @@ def friction_bound_figure(bound: FrictionBound, fig: Figure | None = None) -> Fi
 @styled
 def friction_stability_figure(stability: FrictionStability, border: StabilityBorder,
                               fig: Figure | None = None) -> Figure:
-    """Top: the largest Floquet multiplier over mu0 and the arm scale (unstable shaded), with the border
-    mu0 x scale = const. Bottom: the Y peak ratio on the way to the border."""
+    """Top: where a stable steady state exists over mu0 and the arm scale, bounded by the border as
+    computed row by row (markers; the unstable side shaded) and the line mu0 x scale = const of the
+    bisection. Bottom: the Y peak and its 1 x GMF line with / without friction on the way to the
+    border."""
     if not isinstance(stability, FrictionStability):
         raise ValueError("stability must be a FrictionStability (gearlib.friction_stability)")
     if not isinstance(border, StabilityBorder):
         raise ValueError("border must be a StabilityBorder (gearlib.stability_border)")
+    if stability.border_scale is None:
+        raise ValueError("stability carries no border_scale: compute it with gearlib.friction_stability")
     fig, (top, bottom) = new_figure(2, 1, figsize=(FIGURE_WIDTH_IN, 7.0), fig=fig)
-    X, Y = np.meshgrid(stability.arm_scale, stability.mu0)
-    levels = [0.0, 1.0, np.inf]
-    top.contourf(X, Y, stability.spectral_radius, levels=levels, colors=["white", COLORS["with"]], alpha=0.35)
-    top.contour(X, Y, stability.spectral_radius, levels=[1.0], colors=[COLORS["with"]], linewidths=1.6)
-    s = np.geomspace(stability.arm_scale.min(), stability.arm_scale.max(), 200)
+    s_max = float(stability.arm_scale.max())
+    found = np.isfinite(stability.border_scale)
+    top.fill_betweenx(stability.mu0[found], stability.border_scale[found], s_max, color=COLORS["with"],
+                      alpha=0.3, lw=0)
+    top.plot(stability.border_scale[found], stability.mu0[found], ls="none", marker="o", ms=4,
+             color=COLORS["with"], label="border, root-found per row")
+    s = np.geomspace(stability.arm_scale.min(), s_max, 200)
     top.plot(s, border.product / s, color=OKABE_ITO["black"], lw=1.2, ls="--",
              label=rf"$\mu_0 \times$ scale = {border.product:.2f}")
+    top.set_xlim(stability.arm_scale.min(), s_max)
     top.set_ylim(stability.mu0.min(), stability.mu0.max())
     log_axis(top, "x")
-    top.set_xlabel("friction arm scale")
+    top.set_xlabel("friction arm scale (× the arms)")
     top.set_ylabel(r"$\mu_0$")
     top.text(0.97, 0.92, "unstable", transform=top.transAxes, ha="right", va="top")
     top.text(0.03, 0.08, "stable", transform=top.transAxes, ha="left", va="bottom")
-    bottom.plot(border.products / border.product, border.peak_ratio, color=COLORS["with"], lw=1.8, marker="o")
+    x = border.products / border.product
+    bottom.plot(x, border.peak_ratio, color=COLORS["with"], lw=1.8, marker="o", label="Y peak")
+    if border.gmf_ratio is not None:
+        bottom.plot(x, border.gmf_ratio, color=COLORS["without"], lw=1.6, ls="--", marker="s", ms=4,
+                    label=r"Y at 1$\times$GMF")
     bottom.axhline(FRICTION_PEAK_FACTOR, color=COLORS["paper"], lw=1.6, ls=":", label="paper: more than 2")
     bottom.set_xlabel(r"$\mu_0 \times$ scale / border")
-    bottom.set_ylabel(r"$\ddot y_p$ peak, with / without")
+    bottom.set_ylabel(r"$\ddot y_p$, with / without")
     bottom.set_ylim(0.0, 2.6)
     handles = top.get_legend_handles_labels()[0] + bottom.get_legend_handles_labels()[0]
     figure_legend(fig, handles)
@@ -85,41 +96,98 @@ def _score(x: float) -> str:
     return "∞" if x == math.inf else "--" if not math.isfinite(x) else f"{x:.2f}"
 
 
+def _control(x: float) -> str:
+    return "--" if not math.isfinite(x) else f"{x:.2f}"
+
+
 def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = None) -> str:
-    """A Markdown table of the ranked reconstructions: hypothesis, how it was solved, the score with its
-    two parts (friction effect, frictionless shape), the Y peak ratio with / without friction, and the
-    frictionless controls (Y: :attr:`~gearlib.studies.reconstruction.Reconstruction.control`; X:
-    :attr:`~gearlib.studies.reconstruction.Reconstruction.x_control`). A hypothesis without a steady state is marked so (its reason is
+    """A Markdown table of the ranked reconstructions, one number a cell: the score and its friction and
+    frictionless parts, the held-out numbers' score, how many scored numbers match, the Y peak ratio
+    with / without friction, and the three controls (:class:`~gearlib.studies.reconstruction.Reconstruction`):
+    the frictionless Y peak over ours, the friction run's code at mu0 = 0 over the frictionless run, X
+    without friction over X with. A hypothesis without a steady state shows "--" (its reason is
     :attr:`~gearlib.studies.reconstruction.Reconstruction.note`)."""
     if not results or not all(isinstance(r, Reconstruction) for r in results):
         raise ValueError("results must be a non-empty sequence of Reconstruction (gearlib.reconstruction_search)")
-    lines = ["| # | hypothesis | solved by | score (friction; no friction) | Y with / without | control (Y; X) |",
-             "| ---: | --- | --- | --- | ---: | ---: |"]
+    lines = [f"| # | hypothesis | score | friction | no friction | held out | matched (of {len(SCORED)}) "
+             "| Y with / without | Y without / ours | code at μ0 = 0 | X without / with |",
+             "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for k, r in enumerate(results[:limit], start=1):
-        ratio = r.values["Y peak, with / without"]
-        shown = _score(ratio) if r.stable else "--"
-        control = "; ".join("--" if not math.isfinite(c) else f"{c:.2f}" for c in (r.control, r.x_control))
-        method = r.method if r.stable else "no steady state"
-        score = f"{_score(r.score)} ({_score(r.friction_score)}; {_score(r.frictionless_score)})" if r.stable else "--"
-        lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | {method} | {score} | {shown} | {control} |")
+        if r.stable:
+            cells = [_score(r.score), _score(r.friction_score), _score(r.frictionless_score), _score(r.held_out_score),
+                     str(len(r.matched)), _score(r.values["Y peak, with / without"]), _control(r.control),
+                     _control(r.code_control), _control(r.x_control)]
+        else:
+            cells = ["--"] * 9
+        lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
-def fingerprint_table(results: Sequence[Reconstruction]) -> str:
-    """A Markdown table of the paper's fingerprint next to each reconstruction's (one column each),
-    each number marked ✓ when it matches (:attr:`~gearlib.studies.reconstruction.Reconstruction.matched`)."""
+def fingerprint_table(results: Sequence[Reconstruction], labels: Sequence[str] | None = None) -> str:
+    """A Markdown table of the paper's fingerprint next to each reconstruction's (one column each, headed
+    by ``labels`` or the hypothesis names), each number marked ✓ when it matches
+    (:attr:`~gearlib.studies.reconstruction.Reconstruction.matched`, or for a held-out number
+    :attr:`~gearlib.studies.reconstruction.Reconstruction.held_out_matched`); held-out rows say so."""
     if not results or not all(isinstance(r, Reconstruction) and r.stable for r in results):
         raise ValueError("results must be stable reconstructions (gearlib.reconstruct)")
-    lines = ["| number | paper | " + " | ".join(text_cell(r.hypothesis.name) for r in results) + " |",
+    heads = [r.hypothesis.name for r in results] if labels is None else list(labels)
+    if len(heads) != len(results):
+        raise ValueError(f"labels must hold one label per result ({len(results)}), not {len(heads)}")
+    lines = ["| number | paper | " + " | ".join(text_cell(h) for h in heads) + " |",
              "| --- | ---: | " + " | ".join("---:" for _ in results) + " |"]
     for key, paper in FINGERPRINT.items():
         cells = []
         for r in results:
-            mark = " ✓" if key in r.matched else ""
+            mark = " ✓" if key in r.matched or key in r.held_out_matched else ""
             cells.append(f"{r.values[key]:.3g}{mark}")
         shown = f"> {paper:.3g}" if key == "Y peak, with / without" else f"{paper:.3g}"
-        lines.append(f"| {text_cell(key)} | {shown} | " + " | ".join(cells) + " |")
+        name = f"{key} (held out)" if key in HELD_OUT else key
+        lines.append(f"| {text_cell(name)} | {shown} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+#: Short row labels of the fingerprint figure (its caption spells them out): "ratio" is with / without
+#: friction, "X/Y" X next to Y with friction, a subscript 0 the frictionless run.
+FINGERPRINT_SHORT: dict[str, str] = {
+    "Y peak, with / without": "Y peak ratio", "Y 1xGMF, with / without": "Y 1× ratio",
+    "Y 2xGMF, with / without": "Y 2× ratio", "Y 3xGMF, with / without": "Y 3× ratio",
+    "X peak with / Y peak without": "X peak / Y₀ peak", "X / Y 1xGMF, with": "X/Y 1×", "X / Y 2xGMF, with": "X/Y 2×",
+    "X / Y 3xGMF, with": "X/Y 3×", "Y 2x / 1xGMF, without": "Y₀ 2×/1×", "Y 3x / 1xGMF, without": "Y₀ 3×/1×",
+    "Y peak / 1xGMF, without": "Y₀ peak/1×",
+}
+
+_FINGERPRINT_MARKERS = ("o", "s", "^", "D", "v")
+_FINGERPRINT_COLORS = (COLORS["without"], COLORS["with"], COLORS["pinion"], COLORS["gear"], COLORS["mode"])
+
+
+@styled
+def fingerprint_figure(results: Sequence[Reconstruction], labels: Sequence[str], fig: Figure | None = None) -> Figure:
+    """Each fingerprint number (one row, log scale): the paper's (a bar, with the band of
+    :data:`~gearlib.studies.reconstruction.MATCH_FACTOR` around it), and each of ``results`` as a marker
+    labelled ``labels`` (e.g. ours and the best three reconstructions). Rows are labelled by
+    :data:`FINGERPRINT_SHORT`; held-out rows are marked "*"."""
+    if not results or not all(isinstance(r, Reconstruction) and r.stable for r in results):
+        raise ValueError("results must be stable reconstructions (gearlib.reconstruct)")
+    if len(labels) != len(results) or len(results) > len(_FINGERPRINT_MARKERS):
+        raise ValueError(f"labels must hold one label per result, and at most {len(_FINGERPRINT_MARKERS)} results")
+    keys = list(FINGERPRINT)
+    fig, ax = new_figure(1, 1, figsize=(FIGURE_WIDTH_IN, 5.6), fig=fig)
+    rows = np.arange(len(keys))[::-1]
+    paper = np.array([FINGERPRINT[k] for k in keys])
+    ax.barh(rows, 2 * (MATCH_FACTOR - 1 / MATCH_FACTOR) * paper, left=paper / MATCH_FACTOR, height=0.8,
+            color=COLORS["paper"], alpha=0.25, lw=0, label=f"paper, ×/÷ {MATCH_FACTOR:g}")
+    ax.plot(paper, rows, ls="none", marker="|", ms=14, mew=2.2, color=COLORS["paper"], label="paper")
+    offsets = np.linspace(-0.28, 0.28, len(results))
+    for r, label, off, marker, color in zip(results, labels, offsets, _FINGERPRINT_MARKERS, _FINGERPRINT_COLORS):
+        values = np.array([r.values[k] for k in keys])
+        shown = np.where(values > 0, values, np.nan)  # a zero has no place on a log axis
+        ax.plot(shown, rows + off, ls="none", marker=marker, ms=4.5, color=color, label=label)
+    ax.set_yticks(rows, [("* " if k in HELD_OUT else "") + FINGERPRINT_SHORT[k] for k in keys])
+    ax.set_ylim(-0.7, len(keys) - 0.3)
+    log_axis(ax, "x")
+    ax.set_xlabel("fingerprint value (ratio)")
+    figure_legend(fig, ax.get_legend_handles_labels()[0], ncols=2)
+    return fig
 
 
 def reconstruction_scorecard_table(ours: Sequence[ScoreRow], reconstruction: Sequence[ScoreRow], name: str) -> str:

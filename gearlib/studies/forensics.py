@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq
 
 from ..model.friction import friction_factors
 from ..model.mesh import pairs_in_contact
@@ -45,7 +46,7 @@ from ..solvers.periodic import ParametricInstabilityError, floquet_multipliers, 
 from ..solvers.response import dof_index
 from .parallel import map_points
 
-__all__ = ["FrictionLoads", "friction_loads", "FrictionBound", "friction_bound", "FrictionStability",
+__all__ = ["FrictionLoads", "friction_loads", "FrictionBound", "friction_bound", "bound_reach", "FrictionStability",
            "friction_stability", "StabilityBorder", "stability_border", "BoundOverInputs", "bound_over_inputs"]
 
 
@@ -186,6 +187,34 @@ def friction_bound(model: Model, mu0: ArrayLike | None = None, *, dof: str = "y_
                          np.array(ratio), np.array(dN_bound), np.array(dN_actual), samples_per_period)
 
 
+def bound_reach(model: Model, ratio: float, *, samples_per_period: int = 256, rtol: float = 1e-3) -> float:
+    """The friction coefficient at which :func:`friction_bound` first admits a Y peak ratio of ``ratio``.
+
+    Y sees friction only through the torques, mu0 times the arms, while the mu0 of
+    :class:`~gearlib.model.parameters.GearParameters` stays below 1: beyond it the bound is evaluated at
+    the model's mu0 with the arms scaled, and the answer is the product mu0 x arm scale -- the mu0 the
+    torques would need (the x force, which never reaches Y, is not scaled with it). Bisection to
+    ``rtol``. Raises ValueError if ``ratio`` <= 1, mu0 = 0, or no product up to 10 reaches it.
+    """
+    p = as_parameters(model)
+    if not (math.isfinite(ratio) and ratio > 1.0):
+        raise ValueError(f"ratio={ratio!r} is invalid: a peak ratio > 1")
+    if p.mu0 <= 0.0:
+        raise ValueError("mu0=0: the model has no friction whose arms could be scaled; valid range (0, 1)")
+
+    def admitted(product: float) -> float:
+        q = p.replace(friction_arm_scale=product / p.mu0)
+        return float(friction_bound(q, [p.mu0], samples_per_period=samples_per_period).peak_ratio_bound[0])
+
+    lo, hi = 0.0, 10.0
+    if admitted(hi) < ratio:
+        raise ValueError(f"the bound admits a ratio of {ratio} at no mu0 x arm scale up to {hi:g}")
+    while hi - lo > rtol * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if admitted(mid) < ratio else (lo, mid)
+    return hi
+
+
 @dataclass(frozen=True)
 class FrictionStability:
     """Largest Floquet multiplier modulus over mu0 and a scale on both friction arms.
@@ -196,14 +225,18 @@ class FrictionStability:
     ----------
     params : base parameters.
     mu0 : friction coefficients, shape (n_mu,).
-    arm_scale : values of :attr:`~gearlib.model.parameters.GearParameters.friction_arm_scale`, shape (n_s,).
+    arm_scale : values of :attr:`~gearlib.model.parameters.GearParameters.friction_arm_scale` (the
+        factor on both friction torque arms; 1: the geometry's), shape (n_s,).
     spectral_radius : shape (n_mu, n_s); >= 1 where no stable steady state exists.
+    border_scale : for each mu0, the arm scale at which the largest multiplier reaches 1, found by a
+        root-find between the grid's columns (NaN where the row does not cross 1), shape (n_mu,).
     """
 
     params: GearParameters
     mu0: NDArray[np.float64]
     arm_scale: NDArray[np.float64]
     spectral_radius: NDArray[np.float64]
+    border_scale: NDArray[np.float64] | None = None
 
     @property
     def unstable(self) -> NDArray[np.bool_]:
@@ -225,7 +258,20 @@ def friction_stability(model: Model, mu0: ArrayLike, arm_scale: ArrayLike, *,
         raise ValueError("mu0 and arm_scale must each hold at least one value")
     points = [p.replace(mu0=float(m), friction_arm_scale=float(v)) for m in mus for v in scales]  # validated here
     rho = np.array(map_points(_radius, points, executor=executor), dtype=float).reshape(mus.size, scales.size)
-    return FrictionStability(p, mus, scales, rho)
+    rows = [(p.replace(mu0=float(m)), scales, r) for m, r in zip(mus, rho)]
+    border = np.array(map_points(_row_border, *zip(*rows), executor=executor) if rows else [], dtype=float)
+    return FrictionStability(p, mus, scales, rho, border)
+
+
+def _row_border(q: GearParameters, scales: NDArray[np.float64], rho: NDArray[np.float64]) -> float:
+    """The arm scale where one row of the map first crosses a multiplier of 1 (log-space root-find
+    between the two grid columns that bracket it; NaN if the row stays on one side)."""
+    above = np.flatnonzero(rho >= 1.0)
+    if above.size == 0 or above[0] == 0:
+        return math.nan
+    lo, hi = math.log(scales[above[0] - 1]), math.log(scales[above[0]])
+    f = lambda x: _radius(q.replace(friction_arm_scale=math.exp(x))) - 1.0  # noqa: E731
+    return float(math.exp(brentq(f, lo, hi, xtol=1e-6)))
 
 
 @dataclass(frozen=True)
@@ -242,6 +288,8 @@ class StabilityBorder:
     products : mu0 x arm scale of the approach, shape (n,).
     peak_ratio : the DOF's peak with / without friction along the approach, shape (n,).
     dof : the DOF.
+    gmf_ratio : the DOF's 1 x GMF line with / without friction along the approach, shape (n,).
+    largest_multiplier : the largest Floquet multiplier modulus along the approach, shape (n,).
     """
 
     params: GearParameters
@@ -249,6 +297,8 @@ class StabilityBorder:
     products: NDArray[np.float64]
     peak_ratio: NDArray[np.float64]
     dof: str
+    gmf_ratio: NDArray[np.float64] | None = None
+    largest_multiplier: NDArray[np.float64] | None = None
 
 
 def _scaled(p: GearParameters, product: float) -> GearParameters:
@@ -275,12 +325,15 @@ def stability_border(model: Model, *, fractions: ArrayLike = (0.1, 0.3, 0.5, 0.7
             lo = mid
         else:
             hi = mid
-    base = periodic_steady_state(p.replace(mu0=0.0)).peak_of(dof)
+    base = periodic_steady_state(p.replace(mu0=0.0))
     products = hi * np.asarray(fractions, dtype=float).ravel()
     if np.any(products <= 0) or np.any(products >= hi):
         raise ValueError("fractions must lie in (0, 1): the steady state exists only below the border")
-    ratios = np.array([periodic_steady_state(_scaled(p, float(x))).peak_of(dof) / base for x in products])
-    return StabilityBorder(p, hi, products, ratios, dof)
+    states = [periodic_steady_state(_scaled(p, float(x))) for x in products]
+    ratios = np.array([s.peak_of(dof) / base.peak_of(dof) for s in states])
+    gmf = np.array([s.harmonic_amplitudes(dof, 1)[0] / base.harmonic_amplitudes(dof, 1)[0] for s in states])
+    rho = np.array([_radius(_scaled(p, float(x))) for x in products])
+    return StabilityBorder(p, hi, products, ratios, dof, gmf, rho)
 
 
 @dataclass(frozen=True)

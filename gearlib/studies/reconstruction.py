@@ -58,7 +58,7 @@ from .parallel import map_points
 __all__ = ["Hypothesis", "HYPOTHESES", "READINGS", "RUNS", "FRICTION_ONLY_FIELDS", "QUANTITIES", "FINGERPRINT",
            "HELD_OUT", "SCORED", "MATCH_FACTOR", "Reconstruction", "reconstruct", "reconstruction_search",
            "fingerprint", "response_summary", "BEST_RECONSTRUCTION", "printed_x_acceleration", "X_CONTROL_LIMIT",
-           "best_reconstruction"]
+           "reconstruction_candidates", "best_reconstruction"]
 
 #: A fingerprint number counts as matched within this factor of the paper's (the Y peak ratio, a lower
 #: bound, only when it reaches it).
@@ -550,13 +550,20 @@ def reconstruct(model: Model, hypothesis: Hypothesis | str, *, fit_bearings: boo
     )
 
 
+def reconstruction_candidates(results: Sequence[Reconstruction]) -> list[Reconstruction]:
+    """``results`` other than ``"ours"`` whose X response needs friction (:attr:`Reconstruction.x_from_friction`),
+    best score first: a better score bought with an X the paper's frictionless figures do not show
+    does not count."""
+    return sorted((r for r in results if r.hypothesis.name != "ours" and r.x_from_friction),
+                  key=lambda r: (r.score, r.hypothesis.name))
+
+
 def best_reconstruction(results: Sequence[Reconstruction]) -> Reconstruction:
-    """The best-scoring of ``results`` whose X response needs friction (:attr:`Reconstruction.x_from_friction`):
-    a better score bought with an X the paper's frictionless figures do not show does not count."""
-    candidates = [r for r in results if r.hypothesis.name != "ours" and r.x_from_friction]
+    """The first of :func:`reconstruction_candidates`."""
+    candidates = reconstruction_candidates(results)
     if not candidates:
         raise ValueError("results hold no stable hypothesis other than 'ours' whose X needs friction")
-    return min(candidates, key=lambda r: (r.score, r.hypothesis.name))
+    return candidates[0]
 
 
 def _fields_in(h: Hypothesis, case: str) -> set[str]:

@@ -88,10 +88,13 @@ class ScoreRow:
 
 def verdict(
     paper: float, ours: float, *, paper_base: float | None = None, ours_base: float | None = None,
-    allow_qualitative: bool = True,
+    allow_qualitative: bool = True, lower_bound: bool = False,
 ) -> str:
     """``reproduced`` within 10 %, ``qualitative`` (same direction and within a factor of 3) or
     ``not reproduced``.
+
+    ``lower_bound``: the paper gives only a lower bound ("more than"): any value at least ``paper``
+    is reproduced.
 
     For a with-friction number, ``paper_base``/``ours_base`` are the frictionless values: the
     direction of the friction effect must then agree too. Frequencies have no "direction":
@@ -100,6 +103,8 @@ def verdict(
     if paper == 0.0:
         return "reproduced" if abs(ours) <= 1e-9 else "not reproduced"
     ratio = ours / paper
+    if lower_bound and ratio >= 1.0:
+        return "reproduced"
     if paper_base is not None and ours_base is not None:
         same_direction = math.copysign(1.0, paper - paper_base) == math.copysign(1.0, ours - ours_base) and (
             abs(ours - ours_base) > 1e-6 * max(abs(ours), 1e-300)
@@ -213,7 +218,8 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     add("y_peak_without", "Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"],
         amp_reason, response_basis("y_p", False))
     add("y_peak_ratio", f"Y amplitude ratio, with / without friction (paper: more than {FRICTION_PEAK_FACTOR:g})",
-        FRICTION_PEAK_FACTOR, y1["peak"] / y0["peak"], effect_reason, paper_base=1.0, ours_base=1.0)
+        FRICTION_PEAK_FACTOR, y1["peak"] / y0["peak"], effect_reason, paper_base=1.0, ours_base=1.0,
+        lower_bound=True)
     add("x_peak_without", "X amplitude without friction", 0.0, x0["peak"], x_zero_reason, response_basis("x_p", False))
     add("x_peak_with", "X amplitude with friction", PAPER["with_friction"]["x_p"]["peak"], x1["peak"],
         "friction forces of the two pairs cancel in double contact, leaving a small X excitation",
@@ -310,13 +316,23 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
 
     Keys: ``parameters`` (SI), ``geometry``, ``modes`` (vibration modes of the mean system, sorted
     by frequency), ``response`` (pinion accelerations in steady state, m/s^2, without and with
-    friction; "without" sets mu0 = 0) and ``paper``.
+    friction; "without" sets mu0 = 0), ``paper``, ``scorecard`` (the rows of :func:`score_rows`; the
+    response rows also carry ``reconstruction`` and ``reconstruction_verdict``, the value and verdict of
+    the forensics chapter's best reconstruction), ``reconstruction`` (its name, score, matched and
+    held-out numbers, controls) and ``figures``.
     """
     p = GearParameters() if p is None else p
     g = gear_geometry(p)
     modal = modal_analysis(p)
     responses = _responses(p)
     rows = score_rows(p, responses)
+    reconstruction, recon_rows = _best_reconstruction_rows(p)
+    table = []
+    for r in rows:
+        d = asdict(r)
+        if r.key in recon_rows:
+            d["reconstruction"], d["reconstruction_verdict"] = recon_rows[r.key].ours, recon_rows[r.key].verdict
+        table.append(d)
     return {
         "parameters": asdict(p),
         "geometry": {
@@ -334,6 +350,30 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
         ],
         "response": responses,
         "paper": PAPER,
-        "scorecard": [asdict(r) for r in rows],
+        "scorecard": table,
+        "reconstruction": reconstruction,
         "figures": figure_verdicts(p, rows),
     }
+
+
+#: The score rows that carry the best reconstruction's value beside ours: the response's.
+RECONSTRUCTION_ROWS = ("y_", "x_")
+
+
+def _best_reconstruction_rows(p: GearParameters) -> tuple[dict[str, Any], dict[str, ScoreRow]]:
+    """The best reconstruction of the forensics chapter on ``p`` (its name, scores and controls) and
+    its response rows, by key (none if it has no steady state)."""
+    from .reconstruction import BEST_RECONSTRUCTION, HELD_OUT, SCORED, reconstruct
+
+    best = reconstruct(p, BEST_RECONSTRUCTION)
+    summary: dict[str, Any] = {"name": BEST_RECONSTRUCTION, "stable": best.stable}
+    if not best.stable:
+        return {**summary, "note": best.note}, {}
+    summary.update({
+        "score": best.score, "matched": list(best.matched), "scored": list(SCORED),
+        "held_out_matched": list(best.held_out_matched), "held_out": list(HELD_OUT),
+        "y_peak_ratio": best.values["Y peak, with / without"], "code_control": best.code_control,
+        "x_code_control": best.x_code_control,
+    })
+    rows = {r.key: r for r in score_rows(best.params, best.summary) if r.key.startswith(RECONSTRUCTION_ROWS)}
+    return summary, rows
