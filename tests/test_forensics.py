@@ -144,3 +144,89 @@ def test_no_choice_of_the_omitted_inputs_lets_friction_double_y():
                                                      .peak_ratio_bound[0], rel=1e-12)
     with pytest.raises(ValueError, match="bearing_scale"):
         gl.bound_over_inputs(P, [0.0], [0.1])
+
+
+def test_the_bounds_pieces_by_hand():
+    """Loop gain, small-gain step and bound evaluated here from the kernel's entries (explicit sums over
+    the three loads and the nodes), against friction_bound at 1e-12: a dropped term, a missing absolute
+    value or another small-gain step fails here, where the loose 'actual <= bound' would not see it."""
+    n, mu = 128, 0.3
+    q = P.replace(mu0=mu)
+    b = gl.friction_bound(q, [mu], samples_per_period=n)
+    k = _kernel(P0, n)
+    w = gl.gear_geometry(P).mesh_period / n
+    N0 = np.abs(gl.periodic_steady_state(P0, samples_per_period=n).mesh_force)
+    ff = gl.friction_factors(k.t, q)
+    loads = {"mu": ff.mu, "a_p": ff.arm_p, "a_g": ff.arm_g}
+
+    def worst(output, weight):
+        return max(sum(abs(k.kernels[output][name][i, j]) * abs(f[j]) * weight[j] * w
+                       for name, f in loads.items() for j in range(n)) for i in range(n))
+
+    ones = np.ones(n)
+    L, L0 = worst("N", ones), worst("N", N0)
+    dN = L0 / (1.0 - L)
+    bound = worst("acceleration", N0 + dN)
+    assert b.loop_gain[0] == pytest.approx(L, rel=1e-12)
+    assert b.mesh_force_change_bound[0] == pytest.approx(dN, rel=1e-12)
+    assert b.change_bound[0] == pytest.approx(bound, rel=1e-12)
+    ss0 = gl.periodic_steady_state(P0, samples_per_period=n)
+    assert b.peak_ratio_bound[0] == pytest.approx(1.0 + bound / ss0.peak_of("y_p"), rel=1e-12)
+
+
+def test_the_green_kernel_converges_at_first_order():
+    """Left-point rule: each halving of the step halves the error against the solver's change (ratio
+    0.5 within 0.1, from 22 % at 64 nodes to 3 % at 512), so the error is the rule's and goes to zero:
+    a wrong kernel, whose error would stall, cannot hide inside a few per cent at one n. (Richardson's
+    extrapolation does not apply: where the switching instants fall between the nodes changes with n.)"""
+    q = P.replace(mu0=0.3)
+    errors = []
+    for n in (64, 128, 256, 512):
+        k = _kernel(P0, n)
+        ss0, ss1 = (gl.periodic_steady_state(x, samples_per_period=n) for x in (P0, q))
+        ff = gl.friction_factors(k.t, q)
+        pred = k.response("acceleration", {"mu": ff.mu * ss1.mesh_force, "a_p": ff.arm_p * ss1.mesh_force,
+                                           "a_g": ff.arm_g * ss1.mesh_force})
+        change = ss1.acceleration_of("y_p") - ss0.acceleration_of("y_p")
+        errors.append(np.abs(pred - change).max() / np.abs(change).max())
+    ratios = np.array(errors[1:]) / np.array(errors[:-1])
+    np.testing.assert_allclose(ratios, 0.5, atol=0.1)
+    assert errors[-1] < 0.04
+
+
+def test_the_gears_friction_torque_by_hand():
+    """The largest |T_fg| / (r_bg N): in single contact, at the smallest pinion arm AC + (B - A) - p_b,
+    where the gear's arm N1N2 - rho_p is longest (in double contact the two pairs' torques nearly cancel)."""
+    loads = gl.friction_loads(P)
+    g = gl.gear_geometry(P)
+    gear_arm = g.n1n2 - (g.ac + g.path_length - g.base_pitch)
+    assert loads.torque_g == pytest.approx(P.mu0 * gear_arm / g.r_bg, rel=1e-3)
+    # the pinion's arm in its place would be 23 % longer: a swap of the arms fails above
+    assert (g.ac + g.base_pitch) / gear_arm > 1.2
+
+
+def test_the_stability_map_is_not_transposed():
+    mus, scales = [0.1, 0.5, 0.9], [1.0, 30.0]
+    s = gl.friction_stability(P, mus, scales)
+    assert s.spectral_radius.shape == (3, 2)
+    for i, m in enumerate(mus):
+        for j, v in enumerate(scales):
+            q = P.replace(mu0=m, friction_arm_scale=v)
+            assert s.spectral_radius[i, j] == pytest.approx(np.abs(gl.floquet_multipliers(q)[0]), rel=1e-12)
+    # rows that cross 1 carry their border, on the constant product mu0 x scale
+    border = gl.stability_border(P, fractions=(0.5,))
+    crossing = np.isfinite(s.border_scale)
+    assert crossing.tolist() == [False, True, True]
+    np.testing.assert_allclose(np.asarray(mus)[crossing] * s.border_scale[crossing], border.product, rtol=1e-4)
+
+
+def test_the_bound_reach_is_where_the_bound_first_admits_the_ratio():
+    product = gl.bound_reach(P, 2.0)
+    assert 1.0 < product < 3.0  # beyond the Coulomb range mu0 < 1 of the parameters
+    at = lambda x: gl.friction_bound(P.replace(friction_arm_scale=x / P.mu0), [P.mu0],  # noqa: E731
+                                     samples_per_period=256).peak_ratio_bound[0]
+    assert at(product) >= 2.0 > at(0.99 * product)
+    with pytest.raises(ValueError, match="ratio=1.0 is invalid"):
+        gl.bound_reach(P, 1.0)
+    with pytest.raises(ValueError, match="mu0=0"):
+        gl.bound_reach(P0, 2.0)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, Callable
 
 from functools import lru_cache
 
@@ -173,13 +173,11 @@ def structurally_zero_dofs(p: GearParameters) -> tuple[str, ...]:
 
 
 @takes_model
-def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None = None) -> list[ScoreRow]:
-    """A row for every number the paper reports, computed from the model now (nothing stored)."""
+def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None = None, *,
+               response_only: bool = False) -> list[ScoreRow]:
+    """A row for every number the paper reports, computed from the model now (nothing stored);
+    with ``response_only``, the rows of the response alone (no geometry, no modes)."""
     p = GearParameters() if p is None else p
-    g = gear_geometry(p)
-    modes = modal_analysis(p).frequencies_hz()
-    eig = eigenvalue_list_hz(p)
-    fitted = fitted_modes(p)
     zero_dofs = structurally_zero_dofs(p)
     resp = _responses(p) if responses is None else responses
     rows: list[ScoreRow] = []
@@ -188,11 +186,20 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
         ratio = None if paper == 0.0 else ours / paper
         rows.append(ScoreRow(key, q, paper, ours, ratio, verdict(paper, ours, **kw), reason, basis))
 
+    if not response_only:
+        _geometry_and_mode_rows(p, add)
+    _response_rows(resp, zero_dofs, add)
+    return rows
+
+
+def _geometry_and_mode_rows(p: GearParameters, add: Callable[..., None]) -> None:
+    g = gear_geometry(p)
+    modes = modal_analysis(p).frequencies_hz()
+    eig = eigenvalue_list_hz(p)
+    fitted = fitted_modes(p)
+
     def mode_basis(mode_number: int) -> str:
         return "fitted" if mode_number in fitted else "independent"
-
-    def response_basis(dof: str, friction: bool) -> str:
-        return "structural" if not friction and dof in zero_dofs else "independent"
 
     fit_reason = "the bearing stiffness was identified from this number (gearlib.studies.identification)"
     add("contact_ratio", "contact ratio", PAPER["contact_ratio"], g.contact_ratio,
@@ -208,6 +215,12 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     add("eigenvalue_5_hz", "5th state-space eigenvalue (Hz)", PAPER["mode_5_hz"], float(eig[4]),
         "the paper's 'fifth mode' read as the 5th entry of an eigenvalue list (each mode twice): our 3rd mode"
         + ("; " + fit_reason if 3 in fitted else ""), mode_basis(3), allow_qualitative=False)
+
+
+def _response_rows(resp: dict[str, Any], zero_dofs: tuple[str, ...], add: Callable[..., None]) -> None:
+    def response_basis(dof: str, friction: bool) -> str:
+        return "structural" if not friction and dof in zero_dofs else "independent"
+
     y0, y1 = resp["without_friction"]["y_p"], resp["with_friction"]["y_p"]
     x0, x1 = resp["without_friction"]["x_p"], resp["with_friction"]["x_p"]
     amp_reason = ("amplitude set by the unreported damping ratio and bearing damping; unit assumed m/s^2")
@@ -236,7 +249,6 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
         add(f"x_{k + 1}gmf_with", f"X {order} with friction", PAPER["with_friction"]["x_p"]["harmonics"][k],
             x1["harmonics"][k], "small X excitation: the two pairs' friction forces cancel in double contact",
             paper_base=0.0, ours_base=x0["harmonics"][k])
-    return rows
 
 
 def _shape_check(name: str, p: GearParameters) -> tuple[bool, str]:
@@ -375,5 +387,5 @@ def _best_reconstruction_rows(p: GearParameters) -> tuple[dict[str, Any], dict[s
         "y_peak_ratio": best.values["Y peak, with / without"], "code_control": best.code_control,
         "x_code_control": best.x_code_control,
     })
-    rows = {r.key: r for r in score_rows(best.params, best.summary) if r.key.startswith(RECONSTRUCTION_ROWS)}
+    rows = {r.key: r for r in score_rows(best.params, best.summary, response_only=True)}
     return summary, rows
