@@ -54,7 +54,7 @@ def test_the_tables_quote_the_results():
     header = [c.strip() for c in ranked[0].strip("|").split("|")]
     assert len(header) == 11 and all(len(line.strip("|").split("|")) == 11 for line in ranked)
     cells = dict(zip(header, (c.strip() for c in ranked[3].strip("|").split("|"))))  # ours, second
-    assert cells["hypothesis"] == "ours" and cells["score"] == f"{ours.score:.2f}"
+    assert cells["hypothesis"] == "ours" and cells["score"] == f"{ours.score:.3f}"
     assert cells["friction"] == f"{ours.friction_score:.2f}" and cells["held out"] == f"{ours.held_out_score:.2f}"
     assert cells[f"matched (of {len(gl.SCORED)})"] == str(len(ours.matched))
     assert cells["code at μ0 = 0"] == "1.00" and cells["X without / with"] == "0.00"

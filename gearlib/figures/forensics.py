@@ -91,9 +91,9 @@ def friction_stability_figure(stability: FrictionStability, border: StabilityBor
     return fig
 
 
-def _score(x: float) -> str:
+def _score(x: float, digits: int = 2) -> str:
     # inf: a number the paper reports is exactly zero here (e.g. no X at all), infinitely far off in log10
-    return "∞" if x == math.inf else "--" if not math.isfinite(x) else f"{x:.2f}"
+    return "∞" if x == math.inf else "--" if not math.isfinite(x) else f"{x:.{digits}f}"
 
 
 def _control(x: float) -> str:
@@ -101,7 +101,8 @@ def _control(x: float) -> str:
 
 
 def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = None) -> str:
-    """A Markdown table of the ranked reconstructions, one number a cell: the score and its friction and
+    """A Markdown table of the ranked reconstructions, one number a cell: the score (3 decimals, enough
+    to tell the ranks apart) and its friction and
     frictionless parts, the held-out numbers' score, how many scored numbers match, the Y peak ratio
     with / without friction, and the three controls (:class:`~gearlib.studies.reconstruction.Reconstruction`):
     the frictionless Y peak over ours, the friction run's code at mu0 = 0 over the frictionless run, X
@@ -114,7 +115,7 @@ def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = 
              "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for k, r in enumerate(results[:limit], start=1):
         if r.stable:
-            cells = [_score(r.score), _score(r.friction_score), _score(r.frictionless_score), _score(r.held_out_score),
+            cells = [_score(r.score, 3), _score(r.friction_score), _score(r.frictionless_score), _score(r.held_out_score),
                      str(len(r.matched)), _score(r.values["Y peak, with / without"]), _control(r.control),
                      _control(r.code_control), _control(r.x_control)]
         else:
@@ -165,7 +166,7 @@ def fingerprint_figure(results: Sequence[Reconstruction], labels: Sequence[str],
     """Each fingerprint number (one row, log scale): the paper's (a bar, with the band of
     :data:`~gearlib.studies.reconstruction.MATCH_FACTOR` around it), and each of ``results`` as a marker
     labelled ``labels`` (e.g. ours and the best three reconstructions). Rows are labelled by
-    :data:`FINGERPRINT_SHORT`; held-out rows are marked "*"."""
+    ``FINGERPRINT_SHORT`` of this module; held-out rows are marked "*"."""
     if not results or not all(isinstance(r, Reconstruction) and r.stable for r in results):
         raise ValueError("results must be stable reconstructions (gearlib.reconstruct)")
     if len(labels) != len(results) or len(results) > len(_FINGERPRINT_MARKERS):

@@ -225,7 +225,8 @@ def _response_rows(resp: dict[str, Any], zero_dofs: tuple[str, ...], add: Callab
     x0, x1 = resp["without_friction"]["x_p"], resp["with_friction"]["x_p"]
     amp_reason = ("amplitude set by the unreported damping ratio and bearing damping; unit assumed m/s^2")
     effect_reason = (f"friction changes our Y peak by {100 * (y1['peak'] / y0['peak'] - 1):+.1f} %: the pairs' "
-                     "friction forces cancel in double contact; no tested variant gives the paper's effect")
+                     "friction forces cancel in double contact; only a change of code in the friction run gives the "
+                     "paper's effect (forensics chapter)")
     x_zero_reason = ("X is driven only by friction: no excitation reaches it without (structural zero)"
                      if "x_p" in zero_dofs else "X without friction")
     add("y_peak_without", "Y amplitude without friction", PAPER["without_friction"]["y_p"]["peak"], y0["peak"],
