@@ -25,8 +25,12 @@ from gearlib.model.system import gear_system  # noqa: E402
 
 
 def _clear() -> None:
-    gear_system.cache_clear()
-    gear_geometry.cache_clear()
+    from gearlib.studies import reconstruction
+
+    # gear_system and gear_geometry are lru_caches inside the takes_model wrapper
+    for cached in (gear_system.__wrapped__, gear_geometry.__wrapped__, reconstruction._run,
+                   reconstruction._baseline_peak, reconstruction._fitted_bearings):
+        cached.cache_clear()
 
 
 def _time(fn, repeats: int) -> float:  # type: ignore[no-untyped-def]
@@ -44,15 +48,20 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args(argv)
     p = gl.GearParameters()
+    mus = np.unique(np.append(np.geomspace(0.01, 0.99, 24), p.mu0))
+    n_tried = len(gl.reconstruction_search(p))
     cases = {
         "friction_comparison (the unit)": lambda: gl.friction_comparison(p),
-        "friction_bound, 25 mu0, 512 points": lambda: gl.friction_bound(p),
-        "friction_stability 12 x 12 + stability_border": lambda: (
+        "friction_bound, 25 mu0, 512 points": lambda: gl.friction_bound(p, mus),
+        "bound_reach (ratio 2)": lambda: gl.bound_reach(p, 2.0),
+        "friction_stability 12 x 12 (border per row) + stability_border": lambda: (
             gl.friction_stability(p, np.linspace(0.02, 0.9, 12), np.geomspace(1, 500, 12)),
             gl.stability_border(p)),
         "stability_map over speed, 6 mu0 x 12 speeds": lambda: gl.stability_map(
             p, np.linspace(300, 6000, 12), "mu0", np.linspace(0.02, 0.9, 6)),
-        "reconstruction_search (19 hypotheses and pairs)": lambda: gl.reconstruction_search(p),
+        f"reconstruction_search ({n_tried} readings, each run or both)": lambda: gl.reconstruction_search(p),
+        "reconstruction_search, bearings fitted per hypothesis": lambda: gl.reconstruction_search(
+            p, fit_bearings=True),
     }
     gl.friction_comparison(p)  # imports and the generated model, outside the timings
     times = {name: _time(fn, args.repeats) for name, fn in cases.items()}
