@@ -44,7 +44,7 @@ $(LITE_STAMP): requirements/lite.txt
 
 lite: $(LITE_STAMP) views
 	@command -v npm >/dev/null || (apt-get update && apt-get install -y npm)
-	$(LITE_VENV)/bin/python scripts/build_lite.py --views $(VIEWS) --site $(HTML)/lite
+	$(LITE_VENV)/bin/python scripts/build_lite.py --views $(VIEWS) --site $(HTML)/lite --precomputed $(PRECOMPUTED)
 
 # JupyterLite does not run from file://: serve the built book on 127.0.0.1.
 serve:
@@ -60,8 +60,12 @@ vendor:
 
 # Strict build: every notebook re-executed (execute_notebooks: force), every page re-read (--all),
 # any warning fails the build (-W -n), all warnings reported at once (--keep-going).
+# The build records the results the live copy loads instead of recomputing (gearlib.precomputed)
+# into $(PRECOMPUTED); scripts/build_lite.py puts them into the live copy's gearlib wheel.
+PRECOMPUTED := _build/precomputed
 build-book: $(STAMP) vendor
-	@start=$$(date +%s); \
+	@start=$$(date +%s); rm -rf $(PRECOMPUTED); \
+	GEARLIB_PRECOMPUTE_RECORD=$(CURDIR)/$(PRECOMPUTED) \
 	$(VENV)/bin/jupyter-book build --all . -W -n --keep-going || exit 1; \
 	echo "book build: $$(( $$(date +%s) - start )) s"
 
@@ -111,7 +115,7 @@ test-book: build-book lite test-browser test-layout test-live test-student
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium
 	@test -f $(HTML)/lite/index.html || $(MAKE) lite
-	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py tests/book/test_precomputed_data.py
 
 # Headless Chromium, network blocked, over every page of the built book (builds it if missing).
 test-browser: $(STAMP) chromium

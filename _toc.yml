@@ -61,6 +61,7 @@ chapters:
       - file: book/api/api_studies_stiffness_models
       - file: book/api/api_studies_sweep
       - file: book/api/api_studies_variants
+      - file: book/api/api_stored_results
       - file: book/api/api_figures_cracked_tooth
       - file: book/api/api_figures_detection
       - file: book/api/api_figures_forensics

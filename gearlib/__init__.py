@@ -52,7 +52,7 @@ The model core needs NumPy, SciPy and SymPy; ``gearlib.figures`` adds Matplotlib
 
 The folders are the layers (``LAYERS``, enforced by ``tests/test_layers.py``): a module imports
 only from its own folder or from a folder below it, and never in a cycle: ``paper`` (the paper's
-reported numbers), ``model/`` (parameters, design, geometry, mesh, tooth stiffness, friction, the
+reported numbers), ``stored_results`` (what the live copy loads instead of recomputing), ``model/`` (parameters, design, geometry, mesh, tooth stiffness, friction, the
 SymPy derivation and its generated form, the built system), ``solvers/`` (modes, steady states,
 time integration, spectra, indicators), ``studies/`` (the questions the chapters ask),
 ``figures/``, ``course_kit``, ``widgets/``, ``__main__`` (the command line).
@@ -67,7 +67,7 @@ __version__ = "0.2.0"
 
 #: The layers, lowest first: top-level folders and modules of the package (see the docstring).
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("paper", "_lazy", "_moved"),
+    ("paper", "_lazy", "_moved", "stored_results", "_precomputed"),
     ("model",),
     ("solvers",),
     ("studies",),
@@ -79,6 +79,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 
 #: module (relative to gearlib) -> the names the front door exports from it.
 EXPORTS: dict[str, tuple[str, ...]] = {
+    ".stored_results": ("precomputed",),
     ".paper": ("PAPER", "PAPER_FIGURES", "PRINTED_CONTACT_RATIO", "PAPER_FREQUENCIES_HZ", "FRICTION_PEAK_FACTOR"),
     # the model
     ".model.parameters": ("GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment", "parameters_of",

@@ -211,16 +211,20 @@ def build_pyodide_dist(pyodide_dir: Path) -> dict:
 
 
 
-def build_gearlib_wheel(out: Path) -> Path:
-    """A gearlib wheel from a copy of this checkout (building in place would leave build/ behind)."""
+def build_gearlib_wheel(out: Path, precomputed: list[Path] = ()) -> Path:
+    """A gearlib wheel from a copy of this checkout (building in place would leave build/ behind),
+    with the ``precomputed`` result files in its ``gearlib/_precomputed`` (gearlib.precomputed)."""
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "src"
         src.mkdir()
         for item in ("pyproject.toml", "README.md", "gearlib"):
             if (ROOT / item).is_dir():
-                shutil.copytree(ROOT / item, src / item, ignore=shutil.ignore_patterns("__pycache__"))
+                shutil.copytree(ROOT / item, src / item,
+                                ignore=shutil.ignore_patterns("__pycache__", "*.pickle"))
             else:
                 shutil.copy2(ROOT / item, src / item)
+        for f in precomputed:
+            shutil.copy2(f, src / "gearlib" / "_precomputed" / f.name)
         env = dict(os.environ, SOURCE_DATE_EPOCH="315532800")  # reproducible zip timestamps
         run([PYTHON, "-m", "pip", "--disable-pip-version-check", "-q", "wheel", "--no-deps", "--no-build-isolation",
              "-w", out, src], env=env)
@@ -294,8 +298,15 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--views", type=Path, default=ROOT / "_build" / "views", help="chapter views (make views)")
     ap.add_argument("--site", type=Path, default=ROOT / "_build" / "html" / "lite", help="output folder")
+    ap.add_argument("--precomputed", type=Path, default=ROOT / "_build" / "precomputed",
+                    help="results the book build recorded for the live copy (gearlib.precomputed)")
     args = ap.parse_args(argv)
     args.views, args.site = args.views.resolve(), args.site.resolve()
+    stored = sorted(args.precomputed.resolve().glob("*.pickle"))
+    if not stored:
+        raise LiteBuildError(f"no precomputed results in {args.precomputed}: the book build records them "
+                             "(`make build-book`)")
+    log(f"precomputed results for the live copy: {', '.join(f.stem for f in stored)}")
     views = sorted(args.views.glob("*.ipynb"))
     if not views:
         raise LiteBuildError(f"no chapter views in {args.views}: run `make views` first")
@@ -308,7 +319,7 @@ def main(argv: list[str] | None = None) -> int:
         wheels.mkdir()
         # No sympy: gearlib evaluates the derivation from its generated module (gearlib.model._derived);
         # the one chapter that derives imports sympy itself, and the kernel loads it from that import.
-        add_local_wheel(lock, pyodide_dir, build_gearlib_wheel(wheels), "gearlib", ["gearlib"],
+        add_local_wheel(lock, pyodide_dir, build_gearlib_wheel(wheels, stored), "gearlib", ["gearlib"],
                         ["numpy", "scipy", "matplotlib", "ipywidgets"])
         (pyodide_dir / "pyodide-lock.json").write_text(json.dumps(lock, indent=1, sort_keys=True) + "\n")
         write_lite_dir(lite, Path(tmp) / "contents", views)

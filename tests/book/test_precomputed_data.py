@@ -1,0 +1,42 @@
+"""The results the live copy loads instead of recomputing (gearlib.stored_results) are the code's: each
+one stored in the built site's gearlib wheel is recomputed here natively, by the call it records, and
+compared. Needs the built site (``make book``); fails, never skips, without it."""
+
+from __future__ import annotations
+
+import importlib
+import os
+import pickle
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from gearlib.stored_results import call_tag, same_result
+
+ROOT = Path(__file__).resolve().parents[2]
+HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
+
+
+def _stored() -> dict[str, dict]:
+    wheels = sorted((HTML_DIR / "lite" / "static" / "pyodide").glob("gearlib-*.whl"))
+    assert wheels, f"no gearlib wheel in {HTML_DIR / 'lite'}: run `make book`"
+    with zipfile.ZipFile(wheels[-1]) as zf:
+        return {Path(n).stem: pickle.loads(zf.read(n)) for n in zf.namelist()
+                if n.startswith("gearlib/_precomputed/") and n.endswith(".pickle")}
+
+
+STORED = _stored()
+
+
+def test_the_live_copy_stores_the_forensics_searches():
+    assert {"forensics-search", "forensics-search-refitted"} <= set(STORED)
+
+
+@pytest.mark.parametrize("key", sorted(STORED))
+def test_a_stored_result_is_what_the_code_computes_now(key):
+    stored = STORED[key]
+    call = stored["call"]
+    fn = getattr(importlib.import_module(call["module"]), call["name"])
+    assert stored["tag"] == call_tag(fn, call["args"], call["kwargs"])  # the tag the chapter's call has
+    assert same_result(stored["result"], fn(*call["args"], **call["kwargs"]), rtol=1e-9)
