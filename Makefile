@@ -82,7 +82,8 @@ test: $(STAMP) test-unit test-oldest test-notebooks test-book
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
-	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py
+	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
+	    --ignore=tests/book/test_precomputed_data.py
 
 # The oldest stack pyproject.toml's lower bounds admit (requirements/oldest.txt): Python 3.12 with the
 # numerics of the in-browser Pyodide 0.27 stack (numpy 2.0.2, scipy 1.14.1, matplotlib 3.8.4,
@@ -100,7 +101,8 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 
 test-oldest: $(OLDEST_STAMP)
 	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
-	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py
+	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
+	    --ignore=tests/book/test_precomputed_data.py
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
