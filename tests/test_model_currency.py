@@ -63,3 +63,38 @@ def test_every_response_carries_its_time_base_and_accessors_by_dof_name():
             r.peak_of("z_p")
     assert gl.mean_system_response(q, [700.0]).time_base == gl.gear_system(q).time_base
     assert gl.cracked_mesh(q, 0.0).mesh.time_base == gl.gear_system(q).time_base
+
+
+def test_from_the_scorecard_to_the_mesh_force_in_four_modules_and_five_returns():
+    """The call chain the issue set as target: following the parameters from ``scorecard(p)`` to where
+    the mesh force is formed (``GearSystem.mesh_force_rows``), at most 4 modules and at most 5 returns
+    up to the scorecard, with the model built afresh (no cache hides a step)."""
+    import sys
+
+    from gearlib.model.geometry import gear_geometry
+    from gearlib.model.system import gear_system
+    from gearlib.studies.scorecard import scorecard
+
+    gear_system.__wrapped__.cache_clear()
+    gear_geometry.__wrapped__.cache_clear()
+    stacks = []
+
+    def tracer(frame, event, arg):
+        if event == "call" and frame.f_code.co_name == "mesh_force_rows" and not stacks:
+            f, stack = frame, []
+            while f is not None:
+                if f.f_globals.get("__name__", "").startswith("gearlib"):
+                    stack.append((f.f_globals["__name__"], f.f_code.co_name))
+                f = f.f_back
+            stacks.append(stack[::-1])
+
+    sys.settrace(tracer)
+    try:
+        scorecard(gl.GearParameters(zeta_mesh=0.0999))  # a parameter set no other test has built
+    finally:
+        sys.settrace(None)
+    stack = stacks[0]
+    chain = stack[[name for _, name in stack].index("scorecard"):]
+    assert chain[-1] == ("gearlib.model.system", "mesh_force_rows")
+    assert len({module for module, _ in chain}) <= 4, chain
+    assert len(chain) - 1 <= 5, chain

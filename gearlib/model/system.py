@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from functools import cached_property, lru_cache
+from functools import cached_property, lru_cache, partial
 from typing import Any, Callable
 
 import numpy as np
@@ -176,15 +176,9 @@ class GearSystem:
     params: GearParameters
     geometry: Geometry
 
-    @cached_property
-    def segments_reduced(self) -> tuple[SegmentMatrices, ...]:
-        """Segment matrices of the reduced 11-state (the periodic solver's)."""
-        return _segment_matrices(self, True)
-
-    @cached_property
-    def segments_full(self) -> tuple[SegmentMatrices, ...]:
-        """Segment matrices of the full 12-state (only time integration needs them)."""
-        return _segment_matrices(self, False)
+    # segments_reduced and segments_full are set below the module's _segment_matrices: cached
+    # properties that are that function itself (a partial), so no wrapper sits between the solver
+    # that asks and the matrices it gets.
 
     @property
     def mesh_period(self) -> float:
@@ -374,6 +368,19 @@ def _segment_matrices(sys_: GearSystem, reduced: bool) -> tuple[SegmentMatrices,
         out.append(SegmentMatrices(segment=seg, A_start=A1 - (t1 - seg.t_start) * rate, A_rate=rate, b=b,
                                    mesh_row=rows[2 * i], mu=float(mu[2 * i])))
     return tuple(out)
+
+
+def _segments_property(reduced: bool, doc: str) -> cached_property[tuple[SegmentMatrices, ...]]:
+    prop: cached_property[tuple[SegmentMatrices, ...]] = cached_property(partial(_segment_matrices, reduced=reduced))
+    prop.__doc__ = doc
+    return prop
+
+
+GearSystem.segments_reduced = _segments_property(True, "Segment matrices of the reduced 11-state (the periodic solver's).")
+GearSystem.segments_reduced.__set_name__(GearSystem, "segments_reduced")
+GearSystem.segments_full = _segments_property(False, "Segment matrices of the full 12-state (only time integration "
+                                                     "needs them).")
+GearSystem.segments_full.__set_name__(GearSystem, "segments_full")
 
 
 @takes_model

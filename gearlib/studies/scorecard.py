@@ -21,7 +21,7 @@ from ..solvers.modal import modal_analysis
 from ..paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
 from ..model.parameters import GearParameters, takes_model
 from ..solvers.response import Response
-from .comparison import friction_comparison
+from .comparison import FrictionComparison, friction_comparison
 from ..model.system import gear_system
 
 __all__ = ["PAPER", "FIGURES", "FIGURE_VERDICTS", "figure_verdicts", "BASES", "ScoreRow", "score_rows", "verdict", "scorecard", "fitted_modes",
@@ -179,7 +179,7 @@ def score_rows(p: GearParameters | None = None, responses: dict[str, Any] | None
     with ``response_only``, the rows of the response alone (no geometry, no modes)."""
     p = GearParameters() if p is None else p
     zero_dofs = structurally_zero_dofs(p)
-    resp = _responses(p) if responses is None else responses
+    resp = _summary(friction_comparison(p)) if responses is None else responses
     rows: list[ScoreRow] = []
 
     def add(key: str, q: str, paper: float, ours: float, reason: str, basis: str = "independent", **kw: Any) -> None:
@@ -310,9 +310,8 @@ def figure_verdicts(p: GearParameters | None = None, rows: list[ScoreRow] | None
     return out
 
 
-def _responses(p: GearParameters) -> dict[str, Any]:
+def _summary(comparison: FrictionComparison) -> dict[str, Any]:
     """Pinion Y/X steady-state peaks and harmonics without (mu0 = 0) and with friction."""
-    comparison = friction_comparison(p)
     return {"without_friction": _response(comparison.without), "with_friction": _response(comparison.with_)}
 
 
@@ -337,7 +336,7 @@ def scorecard(p: GearParameters | None = None) -> dict[str, Any]:
     p = GearParameters() if p is None else p
     g = gear_geometry(p)
     modal = modal_analysis(p)
-    responses = _responses(p)
+    responses = _summary(friction_comparison(p))
     rows = score_rows(p, responses)
     reconstruction, recon_rows = _best_reconstruction_rows(p)
     table = []
