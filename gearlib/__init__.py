@@ -107,7 +107,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                       "mean_friction_power"),
     ".model.revolution_mesh": ("CoefficientFunction", "PeriodClass", "RevolutionMesh", "paper_period_class",
                                "paper_revolution_mesh", "coefficients_with_stiffness"),
-    ".model.manufacturing": ("IsoTolerances", "iso1328_tolerances", "ManufacturingErrors", "manufacturing_errors",
+    ".model.manufacturing": ("ErrorLoads", "error_loads", "IsoTolerances", "iso1328_tolerances", "ManufacturingErrors", "manufacturing_errors",
                              "no_errors", "ERROR_BASIS_NAMES", "error_basis", "error_amplitudes",
                              "static_transmission_error", "hunting_period", "GRADES"),
     # the solvers

@@ -75,9 +75,11 @@ def test_the_studys_quadrature_matches_the_solvers_defaults():
     fine = error_steady_state(mesh, err, n_revolutions=2, samples_per_period=16)
     coarse = error_steady_state(mesh, err, n_revolutions=2, samples_per_period=16,
                                 panels_per_period=SMALL.panels_per_period, gauss_points=SMALL.gauss_points)
+    # 8 panels of 4 points: about 1e-6 of the signal (1.1e-6 at y_g), converging at the rule's order
+    # (1e-7 at 16 panels); the noise a study adds is 1e-1 of it
     for name in fine.averages:
         a, b = fine.averages[name], coarse.averages[name]
-        assert np.abs(a - b).max() < 1e-6 * np.abs(a).max()
+        assert np.abs(a - b).max() < 2e-6 * np.abs(a).max()
 
 
 def test_bad_settings_and_inputs_name_what_is_valid():

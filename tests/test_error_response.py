@@ -37,36 +37,46 @@ def test_the_response_is_linear_in_the_errors():
         assert np.abs(d1).max() > 0.0
 
 
+def _load_vector(sys_, mu, a_p, a_g):
+    """The state's response per newton of a load on the mesh with friction factors (mu, a_p, a_g) riding
+    on it, read off the model's matrices (A - A without mesh) v / (row . v), as the solver never does."""
+    c = MeshCoefficients(1.0, 0.0, mu, a_p, a_g)
+    A = sys_.state_matrix(c)
+    bare = sys_.state_matrix(MeshCoefficients(0.0, 0.0, mu, a_p, a_g))
+    row = sys_.mesh_force_row(c)
+    return (A - bare) @ row / float(row @ row)
+
+
 def _segment_rhs(p, errors, a, b):
-    """z' = A(t) z + b + h(t) (-K_m(t) e(t)) on one segment (a, b) between switching instants, from the
-    model's own matrices and the errors' definition. On a segment A and the load vector h of a unit
-    mesh force (read off A as (A - A without mesh) v / (row . v)) are affine in t: two interior points
-    give them exactly."""
+    """z' = A(t) z + b - sum_i k_i e_i(t) g_i(t) on one segment (a, b) between switching instants: each
+    pair i in contact carries its own load k_i (delta - e_i), e_i its pitch error (teeth j - i) plus both
+    eccentricities, and its friction rides on that load with its own coefficient and arms, g_i the load
+    vector of (mu_i, mu_i rho_p,i, mu_i rho_g,i). From the model's own matrices and the errors'
+    definitions; A and g_i are affine in t on a segment, so two interior points give them exactly."""
     sys_ = gl.gear_system(p)
     forcing = sys_.forcing()
     t2 = a + (b - a) * np.array([1 / 3, 2 / 3])
-    A_, h_ = [], []
+    A_, g_ = [], []
     for tk in t2:
-        c = sys_.coefficients(tk).scalars()
-        A = sys_.state_matrix(c)
-        bare = sys_.state_matrix(MeshCoefficients(0.0, 0.0, c.mu, c.a_p, c.a_g))
-        row = sys_.mesh_force_row(c)
-        A_.append(A)
-        h_.append((A - bare) @ row / float(row @ row) * c.K_m)
-    A_rate, h_rate = (A_[1] - A_[0]) / (t2[1] - t2[0]), (h_[1] - h_[0]) / (t2[1] - t2[0])
+        A_.append(sys_.state_matrix(sys_.coefficients(tk).scalars()))
+        mu_i = gl.friction_coefficients(np.array([tk]), p)[:, 0]
+        rho_p, rho_g = (r[:, 0] for r in gl.friction_arms(np.array([tk]), p))
+        g_.append([_load_vector(sys_, m, m * rp, m * rg) for m, rp, rg in zip(mu_i, rho_p, rho_g)])
+    g_ = np.array(g_)  # (2 points, 2 pairs, n)
+    A_rate, g_rate = (A_[1] - A_[0]) / (t2[1] - t2[0]), (g_[1] - g_[0]) / (t2[1] - t2[0])
     mid = 0.5 * (a + b)
-    pitch = gl.static_transmission_error(np.array([mid]), p, errors.__class__(
-        errors.pinion_pitch, errors.gear_pitch, 0 * errors.pinion_eccentricity, 0 * errors.gear_eccentricity,
-        errors.pinion_phase, errors.gear_phase))[0, 0]  # constant on the segment
+    j = int(math.floor(mid / gl.gear_geometry(p).mesh_period))
+    _, in_contact = gl.contact_positions(np.array([mid]), p)
+    pitch = [errors.pinion_pitch[0, (j - i) % p.z_p] + errors.gear_pitch[0, (j - i) % p.z_g] for i in range(2)]
     w_p = gl.gear_geometry(p).omega_p
     w_g = w_p * p.z_p / p.z_g
 
-    def e(t):
-        return (pitch + errors.pinion_eccentricity[0] * math.sin(w_p * t + errors.pinion_phase[0])
-                + errors.gear_eccentricity[0] * math.sin(w_g * t + errors.gear_phase[0]))
-
     def rhs(t, z):
-        return (A_[0] + (t - t2[0]) * A_rate) @ z + forcing - (h_[0] + (t - t2[0]) * h_rate) * e(t)
+        ecc = (errors.pinion_eccentricity[0] * math.sin(w_p * t + errors.pinion_phase[0])
+               + errors.gear_eccentricity[0] * math.sin(w_g * t + errors.gear_phase[0]))
+        g = g_[0] + (t - t2[0]) * g_rate
+        load = sum(p.k_pair * (pitch[i] + ecc) * g[i] for i in range(2) if in_contact[i, 0])
+        return (A_[0] + (t - t2[0]) * A_rate) @ z + forcing - load
     return rhs
 
 

@@ -40,7 +40,7 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.text import Text  # noqa: E402
 
-from gearlib import GearParameters, gear_geometry, static_mesh_load  # noqa: E402
+from gearlib import BEST_RECONSTRUCTION, GearParameters, gear_geometry, reconstruct, static_mesh_load  # noqa: E402
 
 from .book.layout_probe import figure_text_constants  # noqa: E402
 
@@ -254,6 +254,10 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
                 friction_stability(p, np.linspace(0.02, 0.9, 6), np.geomspace(1, 500, 6)),
                 stability_border(p, fractions=(0.5, 0.9))),
             ["forensics.friction_stability_figure"]),
+        "forensics: fingerprint_figure": (
+            lambda: fo.fingerprint_figure(
+                [reconstruct(p, "ours"), reconstruct(p, BEST_RECONSTRUCTION)], ["ours", "reconstruction 1"]),
+            ["forensics.fingerprint_figure"]),
     }
 
 

@@ -68,3 +68,37 @@ def test_an_eccentricity_turns_once_per_revolution_of_its_wheel():
     t = np.linspace(0, 2 * P.z_g * T, 101)
     e = gl.static_transmission_error(t, P, ecc)[0]
     np.testing.assert_allclose(e, E * np.sin(2 * np.pi * t / (P.z_g * T) + 0.3), rtol=1e-12, atol=1e-20)
+
+
+def test_a_pairs_own_error_acts_through_that_pair_and_its_friction_alone():
+    """Equal load sharing, pair i carries k_i (delta - e_i): in double contact pair 0's pitch shape takes
+    k_pair off the mesh and friction with pair 0's own coefficient and arms -- not the mesh's factors,
+    under which the two pairs' opposite frictions would cancel. An eccentricity shifts both pairs alike."""
+    from gearlib.model.manufacturing import error_basis, error_loads
+
+    p = gl.GearParameters()
+    g = gl.gear_geometry(p)
+    tau = np.array([0.05, 0.95]) * g.mesh_period  # double contact, then single
+    c = gl.gear_system(p).coefficients(tau)
+    loads = error_loads(p, tau, c.K_m, c.mu, c.a_p, c.a_g)
+    mu_i = gl.friction_coefficients(tau, p)
+    rho_p, rho_g = gl.friction_arms(tau, p)
+    assert mu_i[0, 0] == -mu_i[1, 0] != 0.0  # the two pairs slide opposite ways in double contact
+    np.testing.assert_allclose(loads.stiffness[:2, 0], [p.k_pair, p.k_pair], rtol=1e-15)
+    np.testing.assert_allclose(loads.mu[:2, 0], mu_i[:, 0], rtol=1e-15)
+    np.testing.assert_allclose(loads.arm_p[:2, 0], mu_i[:, 0] * rho_p[:, 0], rtol=1e-15)
+    np.testing.assert_allclose(loads.arm_g[:2, 0], mu_i[:, 0] * rho_g[:, 0], rtol=1e-15)
+    assert c.mu[0] == pytest.approx(0.0, abs=1e-15)  # the mesh's own factor cancels there
+    # in single contact pair 1 is out: its shape takes nothing
+    assert loads.stiffness[1, 1] == 0.0 and loads.stiffness[0, 1] == p.k_pair
+    # an eccentricity acts through K_m with the mesh's factors
+    basis = error_basis(p, tau)
+    np.testing.assert_allclose(loads.stiffness[2:], c.K_m[None, :] * basis[2:], rtol=1e-15)
+    np.testing.assert_allclose(loads.mu[2:], np.broadcast_to(c.mu, (4, 2)), rtol=1e-15)
+    # the pairs' own stiffnesses where they differ (a cracked tooth), and another sharing rule
+    k_own = np.array([[0.7e7, 1.0e7], [1.0e7, 0.0]])
+    cracked = error_loads(p, tau, k_own.sum(axis=0), c.mu, c.a_p, c.a_g, pair_stiffness=k_own)
+    np.testing.assert_allclose(cracked.stiffness[:2], k_own, rtol=1e-15)
+    full = p.replace(friction_load_sharing="full-load")
+    other = error_loads(full, tau, c.K_m, c.mu, c.a_p, c.a_g)
+    np.testing.assert_allclose(other.stiffness, c.K_m[None, :] * basis, rtol=1e-15)

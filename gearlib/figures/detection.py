@@ -124,7 +124,9 @@ def detection_probability_figure(study: DetectionStudy, signals: Sequence[str] =
         ax.axhline(study.settings.detection, color="black", ls=":", lw=1.0)
         ax.axhline(study.settings.false_alarm, color=COLORS["paper"], lw=1.0)
         ax.set_ylim(-0.03, 1.03)
-        ax.set_title(f"{SIGNAL_LABELS[sig]}, {INDICATOR_TITLES[study.indicators[m]]}")
+        title = f"{SIGNAL_LABELS[sig]}, {INDICATOR_TITLES[study.indicators[m]]}"
+        # which indicator is best depends on the study: a long pair goes on two lines, never past the panel
+        ax.set_title(title if len(title) <= 28 else title.replace(", ", ",\n", 1))
         ax.set_ylabel("detection\nprobability")
     axes[-1, 0].set_xlabel("crack depth $q$ (mm)")
     legend_off_data(axes[0, 0], where="lower", ncols=min(2, len(mu_indices)))

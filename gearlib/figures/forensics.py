@@ -172,10 +172,10 @@ def fingerprint_figure(results: Sequence[Reconstruction], labels: Sequence[str],
     if len(labels) != len(results) or len(results) > len(_FINGERPRINT_MARKERS):
         raise ValueError(f"labels must hold one label per result, and at most {len(_FINGERPRINT_MARKERS)} results")
     keys = list(FINGERPRINT)
-    fig, ax = new_figure(1, 1, figsize=(FIGURE_WIDTH_IN, 5.6), fig=fig)
+    fig, ax = new_figure(1, 1, figsize=(FIGURE_WIDTH_IN, 6.2), fig=fig)
     rows = np.arange(len(keys))[::-1]
     paper = np.array([FINGERPRINT[k] for k in keys])
-    ax.barh(rows, 2 * (MATCH_FACTOR - 1 / MATCH_FACTOR) * paper, left=paper / MATCH_FACTOR, height=0.8,
+    ax.barh(rows, (MATCH_FACTOR - 1 / MATCH_FACTOR) * paper, left=paper / MATCH_FACTOR, height=0.8,
             color=COLORS["paper"], alpha=0.25, lw=0, label=f"paper, ×/÷ {MATCH_FACTOR:g}")
     ax.plot(paper, rows, ls="none", marker="|", ms=14, mew=2.2, color=COLORS["paper"], label="paper")
     offsets = np.linspace(-0.28, 0.28, len(results))
@@ -186,8 +186,13 @@ def fingerprint_figure(results: Sequence[Reconstruction], labels: Sequence[str],
     ax.set_yticks(rows, [("* " if k in HELD_OUT else "") + FINGERPRINT_SHORT[k] for k in keys])
     ax.set_ylim(-0.7, len(keys) - 0.3)
     log_axis(ax, "x")
+    shown_all = np.array([r.values[k] for r in results for k in keys] + list(paper / MATCH_FACTOR)
+                         + list(paper * MATCH_FACTOR))
+    shown_all = shown_all[np.isfinite(shown_all) & (shown_all > 0)]
+    # whole decades: the end labels sit on the panel's edges, where the layout makes room for them
+    ax.set_xlim(10.0 ** math.floor(math.log10(shown_all.min())), 10.0 ** math.ceil(math.log10(shown_all.max())))
     ax.set_xlabel("fingerprint value (ratio)")
-    figure_legend(fig, ax.get_legend_handles_labels()[0], ncols=2)
+    figure_legend(fig, ax.get_legend_handles_labels()[0])
     return fig
 
 

@@ -64,7 +64,7 @@ from .geometry import gear_geometry
 from .mesh import contact_positions
 from .parameters import GearParameters, takes_model
 
-__all__ = ["IsoTolerances", "iso1328_tolerances", "ManufacturingErrors", "manufacturing_errors", "no_errors",
+__all__ = ["ErrorLoads", "error_loads", "IsoTolerances", "iso1328_tolerances", "ManufacturingErrors", "manufacturing_errors", "no_errors",
            "ERROR_BASIS_NAMES", "error_basis", "error_amplitudes", "static_transmission_error", "hunting_period",
            "GRADES"]
 
@@ -219,6 +219,60 @@ def error_basis(p: GearParameters, tau: ArrayLike) -> NDArray[np.float64]:
     w_p, w_g = _wheel_speeds(p)
     return np.concatenate((_shares(tau, p), [np.cos(w_p * tau), np.sin(w_p * tau), np.cos(w_g * tau),
                                              np.sin(w_g * tau)]))
+
+
+@dataclass(frozen=True)
+class ErrorLoads:
+    """How each shape of :func:`error_basis` takes load off the mesh and off the pairs' friction, at
+    local times tau; every field has shape (6, n_tau).
+
+    A shape of unit amplitude removes ``stiffness`` (N per m) from the mesh force, and the friction
+    loads that ride on that load change by ``mu``, ``arm_p`` and ``arm_g`` times it (the friction
+    factors of :class:`gearlib.model.friction.FrictionFactors`, per newton of the load removed).
+
+    With equal load sharing each pair carries its own load, N_i = k_i (delta - e_i): a pitch shape
+    (pair i's own error) acts through that pair's stiffness k_i alone, and its friction through that
+    pair's coefficient and arms alone, mu_i, mu_i rho_p,i, mu_i rho_g,i (times the arm scale). An
+    eccentricity shape shifts both pairs alike: it acts through K_m with the mesh's factors. With
+    another friction load sharing (the forensics hypotheses) every shape acts through K_m times its
+    basis function and the mesh's factors.
+    """
+
+    stiffness: NDArray[np.float64]
+    mu: NDArray[np.float64]
+    arm_p: NDArray[np.float64]
+    arm_g: NDArray[np.float64]
+
+
+@takes_model
+def error_loads(p: GearParameters, tau: ArrayLike, k_mesh: ArrayLike, mu: ArrayLike, arm_p: ArrayLike,
+                arm_g: ArrayLike, pair_stiffness: ArrayLike | None = None) -> ErrorLoads:
+    """The :class:`ErrorLoads` of the shapes at local times ``tau`` (s), given the mesh's stiffness
+    ``k_mesh`` (N/m) and friction factors there; ``pair_stiffness``, shape (2, n_tau), the pairs' own
+    stiffnesses (N/m) where they differ (a cracked tooth), else K_m shared equally by the pairs in
+    contact."""
+    from .friction import friction_arms, friction_coefficients
+
+    tau = np.atleast_1d(np.asarray(tau, dtype=float))
+    basis = error_basis(p, tau)
+    K = np.broadcast_to(np.asarray(k_mesh, dtype=float), tau.shape)
+    factors = [np.broadcast_to(np.asarray(v, dtype=float), tau.shape) for v in (mu, arm_p, arm_g)]
+    stiffness = K[None, :] * basis
+    mu_b, ap_b, ag_b = (np.repeat(v[None, :], basis.shape[0], axis=0) for v in factors)
+    if p.friction_load_sharing == "equal":
+        _, in_contact = contact_positions(tau, p)
+        if pair_stiffness is None:
+            k_i = np.where(in_contact, K[None, :] / in_contact.sum(axis=0)[None, :], 0.0)
+        else:
+            k_i = np.where(in_contact, np.asarray(pair_stiffness, dtype=float), 0.0)
+            if k_i.shape != in_contact.shape:
+                raise ValueError(f"pair_stiffness has shape {k_i.shape}: it must be {in_contact.shape} (pairs x times)")
+        mu_i = friction_coefficients(tau, p)
+        rho_p, rho_g = friction_arms(tau, p)
+        s = p.friction_arm_scale
+        stiffness[:2] = k_i
+        mu_b[:2], ap_b[:2], ag_b[:2] = mu_i, mu_i * rho_p * s, mu_i * rho_g * s
+    return ErrorLoads(stiffness, mu_b, ap_b, ag_b)
 
 
 @takes_model

@@ -23,7 +23,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 from numpy.typing import NDArray
 
-from ..model.manufacturing import error_basis
+from ..model.manufacturing import ErrorLoads, error_loads
 from ..model.parameters import GearParameters
 from ..model.revolution_mesh import ONE_SIDED_OFFSET, PeriodClass
 from ..model.system import GearSystem, MeshCoefficients
@@ -136,14 +136,24 @@ def magnus_propagators(A1: NDArray[np.float64], A2: NDArray[np.float64], b: NDAr
     return expm(omega)
 
 
-def _error_inputs(sys_: GearSystem, coeffs: MeshCoefficients, basis: NDArray[np.float64]) -> NDArray[np.float64]:
+def _error_inputs(sys_: GearSystem, loads: ErrorLoads) -> NDArray[np.float64]:
     """Input columns of the error shapes, shape (n_tau, n, n_u): a transmission error e = sum_b u_b
-    basis_b(tau) takes -K_m e from the mesh force, and a mesh force acts through the mesh and the
-    friction loads that ride on it (the derived load vectors, per newton and per unit factor)."""
+    basis_b(tau) takes its load (:func:`gearlib.model.manufacturing.error_loads`) from the mesh force,
+    and the friction loads that ride on that load with it (the derived load vectors, per newton and
+    per unit factor)."""
     unit = sys_.mesh_excitation()
-    loads = sys_.friction_load_vectors()
-    h = unit[None, :] + sum(np.asarray(getattr(coeffs, k), dtype=float)[:, None] * v[None, :] for k, v in loads.items())
-    return -(np.asarray(coeffs.K_m, dtype=float)[:, None, None] * h[:, :, None] * basis.T[:, None, :])
+    vectors = sys_.friction_load_vectors()
+    h = unit[None, None, :] + sum(getattr(loads, k)[:, :, None] * v[None, None, :] for k, v in
+                                  (("mu", vectors["mu"]), ("arm_p", vectors["a_p"]), ("arm_g", vectors["a_g"])))
+    # h: (n_u, n_tau, n); the input of shape b is -k_b(tau) h_b(tau)
+    return -(loads.stiffness[:, :, None] * h).transpose(1, 2, 0)
+
+
+def _pair_stiffness(cls: PeriodClass, tau: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """The pairs' own stiffnesses of a class whose coefficient function gives them (a cracked mesh's),
+    else None (the pairs in contact share K_m equally)."""
+    own = getattr(cls.coefficients, "pair_stiffness", None)
+    return None if own is None else np.asarray(own(tau), dtype=float)
 
 
 def class_maps(sys_: GearSystem, cls: PeriodClass, s: SolverSettings, with_errors: bool = False) -> ClassMaps:
@@ -178,8 +188,9 @@ def class_maps(sys_: GearSystem, cls: PeriodClass, s: SolverSettings, with_error
     n = b.size
     similarity = (1.0 / scale)[:, None] * scale[None, :]
     if with_errors:
-        basis = error_basis(sys_.params, tau)
-        B_all = _error_inputs(sys_, coeffs, basis)
+        loads = error_loads(sys_.params, tau, coeffs.K_m, coeffs.mu, coeffs.a_p, coeffs.a_g,
+                            _pair_stiffness(cls, tau))
+        B_all = _error_inputs(sys_, loads)
         B1, B2, B_pts = B_all[:n_live], B_all[n_live:2 * n_live], B_all[2 * n_live:]
         n_a = n + 1 + B_all.shape[-1]
         P = np.broadcast_to(np.eye(n_a), (h.size, n_a, n_a)).copy()
@@ -211,7 +222,7 @@ def class_maps(sys_: GearSystem, cls: PeriodClass, s: SolverSettings, with_error
     force = np.einsum("pj,pjm->pm", rows, X)
     if with_errors:
         acc[:, :, n + 1:] += B_pts[:, n_pos:, :]
-        force[:, n + 1:] -= np.asarray(inside_coeffs.K_m, dtype=float)[:, None] * basis[:, 2 * n_live:].T
+        force[:, n + 1:] -= loads.stiffness[:, 2 * n_live:].T
     kinds = np.concatenate(march.kinds)
     weights = np.concatenate(march.weights)
     piece_end = np.zeros(n_pts, dtype=bool)

@@ -69,12 +69,20 @@ class _PeriodCoefficients:
     crack: Crack | None
     cracked_pair: int | None
 
+    def pair_stiffness(self, tau: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The two pairs' stiffnesses at local times ``tau``, as the mesh uses them (scaled), N/m,
+        shape (2, n_tau); 0 for a pair out of contact (the error loads of the revolution solver)."""
+        return self._pairs(np.atleast_1d(np.asarray(tau, dtype=float)))[0]
+
+    def _pairs(self, tau: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+        cracked = None if self.cracked_pair is None else (np.arange(N_PAIRS) == self.cracked_pair)[:, None]
+        k, in_contact = pair_stiffnesses(tau, self.p, self.tooth, self.crack, cracked)
+        return np.where(in_contact, self.scale * k, 0.0), in_contact
+
     def __call__(self, tau: NDArray[np.float64]) -> MeshCoefficients:
         p = self.p
-        cracked = None if self.cracked_pair is None else (np.arange(N_PAIRS) == self.cracked_pair)[:, None]
         tau = np.atleast_1d(np.asarray(tau, dtype=float))
-        k, in_contact = pair_stiffnesses(tau, p, self.tooth, self.crack, cracked)
-        k = self.scale * k
+        k, in_contact = self._pairs(tau)
         k_mesh = k.sum(axis=0)
         shares = np.where(in_contact, k / k_mesh, 0.0)  # parallel springs: N_i / N = k_i / K_m
         ff = friction_factors(tau, p, shares=shares)
