@@ -223,3 +223,26 @@ def test_the_noise_models_by_their_definitions():
     assert np.all(np.isfinite(st.healthy[1])) and st.noise_sigma[1, 0] > 0.0 == st.noise_sigma[0, 0]
     with pytest.raises(ValueError, match="noise_model='loud' is invalid"):
         gl.DetectionSettings(noise_model="loud")
+
+
+def test_the_indicator_spread_figure_shows_the_studys_own_values():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from gearlib.figures import indicator_spread_figure
+
+    st = _synthetic(R=400)
+    fig = indicator_spread_figure(st, "fm4", 1.5e-3, signals=("y_p",))
+    ax = fig.axes[0]
+    healthy, cracked = (p for p in ax.patches[:2])
+    i, m = st.index("y_p", "fm4")
+    # the stairs hold the counts of the study's healthy and cracked (third depth) values
+    h_counts = np.asarray(healthy.get_data().values)
+    c_counts = np.asarray(cracked.get_data().values)
+    assert h_counts.sum() == 400 and c_counts.sum() == 400
+    threshold = next(ln for ln in ax.get_lines() if ln.get_label() == "threshold")
+    assert threshold.get_xdata()[0] == pytest.approx(st.thresholds[0, i, m], rel=1e-15)
+    pod = float(np.mean(st.cracked[0, i, m, 2] > st.thresholds[0, i, m]))
+    assert f"detected {pod:.0%}" in ax.get_title()
+    with pytest.raises(ValueError, match="depth=0.0011 m is not one of the study's depths"):
+        indicator_spread_figure(st, "fm4", 1.1e-3, signals=("y_p",))

@@ -244,6 +244,9 @@ def _inline_cases() -> dict[str, tuple[Callable[[], Figure], list[str]]]:
             lambda: sm.stiffness_models_figure(_stiffness_models()), ["stiffness_models.stiffness_models_figure"]),
         "crack_detection: smallest_detectable_figure": (
             lambda: dt.smallest_detectable_figure(detection().study), ["detection.smallest_detectable_figure"]),
+        "crack_detection: indicator_spread_figure": (
+            lambda: dt.indicator_spread_figure(detection().study, "fm4", 1.5e-3, mu_index=1),
+            ["detection.indicator_spread_figure"]),
         "crack_detection: pod_curve_figure": (
             lambda: dt.pod_curve_figure(detection().study, mu_indices=(0, 1, 2)), ["detection.pod_curve_figure"]),
         "forensics: friction_bound_figure": (

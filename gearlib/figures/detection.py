@@ -25,7 +25,7 @@ from ._tables import text_cell
 
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
            "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table",
-           "a9095_table"]
+           "a9095_table", "indicator_spread_figure"]
 
 #: Short names of the signals, for table columns.
 SIGNAL_SHORT = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
@@ -246,6 +246,29 @@ def detection_table(study: DetectionStudy, mu_indices: tuple[int, int] = (0, -1)
             cells.append(" / ".join(pair))
         lines.append(f"| {text_cell(SIGNAL_LABELS[sig])} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def indicator_spread_figure(study: DetectionStudy, indicator: str, depth: float, mu_index: int = 0,
+                            signals: Sequence[str] = ("y_p", "x_p")) -> Figure:
+    """The detection logic as a picture: the histograms of one indicator over the study's healthy and
+    cracked gears (crack of ``depth``, m, one of the study's depths) at one friction coefficient, one
+    panel per signal, with the threshold and the share detected (:class:`IndicatorSpreadView`)."""
+    if not isinstance(study, DetectionStudy):
+        raise ValueError("study must be a DetectionStudy (gearlib.detection_study)")
+    hit = np.flatnonzero(np.isclose(study.depths, depth, rtol=1e-9, atol=0.0))
+    if hit.size != 1:
+        raise ValueError(f"depth={depth!r} m is not one of the study's depths: "
+                         f"{', '.join(f'{d:.4g}' for d in study.depths)}")
+    if not -study.mu0.size <= mu_index < study.mu0.size:
+        raise ValueError(f"mu_index={mu_index!r} is out of range for {study.mu0.size} friction coefficients")
+    healthy, cracked, thresholds = [], [], []
+    for sig in signals:
+        i, m = study.index(sig, indicator)
+        healthy.append(study.healthy[mu_index, i, m])
+        cracked.append(study.cracked[mu_index, i, m, hit[0]])
+        thresholds.append(float(study.thresholds[mu_index, i, m]))
+    view = IndicatorSpreadView([SIGNAL_LABELS[s] for s in signals])
+    return view.update(healthy, cracked, thresholds, indicator)
 
 
 class IndicatorSpreadView:
