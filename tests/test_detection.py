@@ -246,3 +246,21 @@ def test_the_indicator_spread_figure_shows_the_studys_own_values():
     assert f"detected {pod:.0%}" in ax.get_title()
     with pytest.raises(ValueError, match="depth=0.0011 m is not one of the study's depths"):
         indicator_spread_figure(st, "fm4", 1.1e-3, signals=("y_p",))
+
+
+def test_the_detection_widget_takes_the_noise_model():
+    from gearlib.widgets.detection import _NOISE_LABELS, detection_widget
+
+    assert set(_NOISE_LABELS) == set(gl.NOISE_MODELS)
+    box = detection_widget(n_realisations=20)
+    controls = box.children[0].children
+    noise = next(c for c in controls if getattr(c, "description", "") == "noise")
+    snr = next(c for c in controls if "SNR" in getattr(c, "description", ""))
+    status = box.children[1]
+    assert not snr.disabled and "one level for all" in status.value
+    noise.value = "sensor-floor"
+    floor = gl.SENSOR_FLOOR["acceleration_rms"]
+    assert snr.disabled and f"Y {floor:.3g}, X {floor:.3g}" in status.value  # the same on every accelerometer
+    noise.value = "per-channel"
+    own = gl.noise_levels(P, gl.DetectionSettings(noise_model="per-channel"), ("y_p", "x_p"))
+    assert not snr.disabled and f"X {own['x_p']:.3g}" in status.value

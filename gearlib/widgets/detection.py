@@ -4,7 +4,7 @@ healthy and the cracked gears' indicators spread, and how many cracked gears pas
 from __future__ import annotations
 
 import math
-from dataclasses import fields
+from dataclasses import fields, replace
 from typing import Any
 
 import ipywidgets as w
@@ -25,6 +25,9 @@ __all__ = ["detection_widget"]
 
 #: The grade whose errors are solved; any other grade scales them (the response is linear in them).
 _BASE_GRADE = 5
+#: The noise models of gearlib.studies.detection, as the dropdown names them.
+_NOISE_LABELS = {"common": "one level for all (SNR)", "per-channel": "background per channel (SNR)",
+                 "sensor-floor": "sensor floor"}
 
 
 def _with_perfect_gear(errors: ManufacturingErrors) -> ManufacturingErrors:
@@ -36,9 +39,10 @@ def _with_perfect_gear(errors: ManufacturingErrors) -> ManufacturingErrors:
 
 @takes_model(arg="base")
 def detection_widget(base: GearParameters | None = None, n_realisations: int = 60) -> w.VBox:
-    """Sliders for the crack depth (mm), ``mu0``, the SNR (dB) and the ISO 1328 grade, and the indicator;
-    the figure is :class:`gearlib.figures.detection.IndicatorSpreadView` of the pinion's Y and X,
-    updated in place.
+    """Sliders for the crack depth (mm), ``mu0``, the SNR (dB) and the ISO 1328 grade, the noise model
+    (:data:`gearlib.studies.detection.NOISE_MODELS`; the SNR does not apply to the sensor floor) and the
+    indicator; the figure is :class:`gearlib.figures.detection.IndicatorSpreadView` of the pinion's Y
+    and X, updated in place.
 
     A depth or mu0 solves the errors of ``n_realisations`` gear pairs of grade 5 once (the healthy
     gears once per mu0); another grade scales their response, which is linear in the errors, by
@@ -54,6 +58,8 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
                         continuous_update=False, style={"description_width": "initial"})
     indicator = w.Dropdown(options=[(INDICATOR_TITLES[n], n) for n in DIAGNOSTIC_INDICATORS], value="na4",
                            description="indicator")
+    noise_model = w.Dropdown(options=[(label, n) for n, label in _NOISE_LABELS.items()], value=settings.noise_model,
+                             description="noise", style={"description_width": "initial"})
     out, status = w.Output(), w.HTML()
     signals = ("y_p", "x_p")
     errors_h = _with_perfect_gear(manufacturing_errors(base, _BASE_GRADE, settings.n_realisations, seed=settings.seed))
@@ -61,7 +67,15 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
                                                        seed=settings.seed + 1))
     solved: dict[tuple[float, float], Any] = {}
     caches: dict[float, PropagatorCache] = {}
-    unit_noise = noise_levels(base, settings.__class__(snr_db=0.0), signals)
+    unit_noise: dict[tuple[str, float], dict[str, float]] = {}
+
+    def noise_sigma(model: str, m: float) -> dict[str, float]:
+        """sigma on the record per signal: the model's level at 0 dB (cached per model and mu0), then the SNR."""
+        key = (model, m if model == "per-channel" else 0.0)
+        if key not in unit_noise:
+            unit_noise[key] = noise_levels(base.replace(mu0=m), replace(settings, noise_model=model, snr_db=0.0), signals)
+        factor = 1.0 if model == "sensor-floor" else 10.0 ** (-float(snr.value) / 20.0)
+        return {s: unit_noise[key][s] * factor for s in signals}
     view = IndicatorSpreadView([SIGNAL_LABELS[s] for s in signals])
     fine = dict(n_revolutions=settings.n_revolutions, outputs=signals, samples_per_period=settings.samples_per_period,
                 panels_per_period=settings.panels_per_period, gauss_points=settings.gauss_points)
@@ -78,8 +92,9 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
     def redraw(*_: Any) -> None:
         m, q = float(mu0.value), float(depth.value) * 1e-3
         scale = math.sqrt(2.0) ** (int(grade.value) - _BASE_GRADE)
-        sigma = {s: unit_noise[s] * 10.0 ** (-float(snr.value) / 20.0) / math.sqrt(settings.n_revolutions)
-                 for s in signals}
+        snr.disabled = noise_model.value == "sensor-floor"
+        on_record = noise_sigma(str(noise_model.value), m)
+        sigma = {s: on_record[s] / math.sqrt(settings.n_revolutions) for s in signals}
         name = str(indicator.value)
         spread = {"healthy": [], "cracked": []}
         thresholds = []
@@ -97,15 +112,16 @@ def detection_widget(base: GearParameters | None = None, n_realisations: int = 6
             thresholds.append(float(np.quantile(spread["healthy"][-1], 1.0 - settings.false_alarm)))
         tol = iso1328_tolerances(2 * base.r_p, 2 * base.r_p / base.z_p, int(grade.value))
         status.value = (f"crack q = {q * 1e3:.1f} mm; grade {grade.value}: single pitch tolerance "
-                        f"{tol.single_pitch * 1e6:.1f} µm; noise σ = {sigma['y_p'] * math.sqrt(settings.n_revolutions):.0f}"
-                        f" m/s² on the record; threshold at {1 - settings.false_alarm:.0%} of healthy gears")
+                        f"{tol.single_pitch * 1e6:.1f} µm; noise ({_NOISE_LABELS[str(noise_model.value)]}) σ on the "
+                        f"record: Y {on_record['y_p']:.3g}, X {on_record['x_p']:.3g} m/s²; threshold at "
+                        f"{1 - settings.false_alarm:.0%} of healthy gears")
         fig = view.update(spread["healthy"], spread["cracked"], thresholds, name)
         with out:
             out.clear_output(wait=True)
             show_figure(fig)
 
-    for c in (depth, mu0, snr, grade, indicator):
+    for c in (depth, mu0, snr, grade, indicator, noise_model):
         c.observe(redraw, names="value")
     redraw()
-    controls = w.VBox([depth, mu0, snr, grade, indicator], layout=w.Layout(width="auto"))
+    controls = w.VBox([depth, mu0, snr, grade, noise_model, indicator], layout=w.Layout(width="auto"))
     return w.VBox([controls, status, out, w.HTML(RESTART_NOTE)])
