@@ -154,7 +154,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                                   "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
     ".studies.pod": ("PodCurve", "fit_pod", "Z_95"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
-                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS",
+                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "BASELINES",
                            "SENSOR_FLOOR"),
 }
 

@@ -7,7 +7,7 @@ A chapter that runs live in the browser (Pyodide) calls its slowest studies thro
 
 Natively this is exactly ``reconstruction_search(p)``. When the book is built, the environment
 variable :data:`RECORD_ENV` names a directory, and each call also writes its result there, tagged
-with the call (the function's name, the ``repr`` of its arguments and gearlib's version). The live
+with the call (the function's name, the exact text of its arguments and gearlib's version). The live
 copy's gearlib wheel carries those files in ``gearlib._precomputed``, and in the browser a call
 whose tag matches loads the stored result instead of computing it. A call with other arguments (a
 reader who changes a parameter) has another tag and is computed, as natively.
@@ -47,15 +47,35 @@ def _in_browser() -> bool:
     return sys.platform == "emscripten"
 
 
+def _canonical(obj: Any) -> str:
+    """An exact text of a call's argument: floats in hex, arrays by dtype, shape and a hash of their
+    bytes, dataclasses by type and fields; a ValueError for what has no exact text."""
+    if isinstance(obj, bool) or obj is None or isinstance(obj, (int, str)):
+        return repr(obj)
+    if isinstance(obj, float):
+        return float.hex(obj)
+    if isinstance(obj, np.ndarray):
+        data = np.ascontiguousarray(obj)
+        return f"ndarray({data.dtype.str},{data.shape},{hashlib.sha256(data.tobytes()).hexdigest()})"
+    if isinstance(obj, np.generic):
+        return _canonical(obj.item())
+    if is_dataclass(obj) and not isinstance(obj, type):
+        inner = ",".join(f"{f.name}={_canonical(getattr(obj, f.name))}" for f in fields(obj))
+        return f"{type(obj).__module__}.{type(obj).__qualname__}({inner})"
+    if isinstance(obj, (list, tuple)):
+        return f"{type(obj).__name__}[{','.join(_canonical(x) for x in obj)}]"
+    if isinstance(obj, dict):
+        return "{" + ",".join(f"{_canonical(k)}:{_canonical(v)}" for k, v in sorted(obj.items(), key=lambda kv: repr(kv[0]))) + "}"
+    raise ValueError(f"precomputed: an argument of type {type(obj).__name__} has no exact text to tag the call "
+                     "with; pass parameters, numbers, strings, arrays or dataclasses of them")
+
+
 def call_tag(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
-    """The tag of a call: sha256 of the function's qualified name, the ``repr`` of its arguments and
-    gearlib's version. Raises ValueError for arguments whose ``repr`` is abridged (large arrays)."""
+    """The tag of a call: sha256 of the function's qualified name, the exact text of its arguments
+    (:func:`_canonical`: floats in hex, arrays by their bytes) and gearlib's version."""
     from . import __version__
 
-    text = f"{fn.__module__}.{fn.__qualname__}|{args!r}|{sorted(kwargs.items())!r}|{__version__}"
-    if "..." in text:
-        raise ValueError("precomputed: an argument's repr is abridged ('...'), so the call cannot be tagged; "
-                         "pass small arguments (parameters, short lists)")
+    text = f"{fn.__module__}.{fn.__qualname__}|{_canonical(args)}|{_canonical(kwargs)}|{__version__}"
     return hashlib.sha256(text.encode()).hexdigest()
 
 

@@ -264,3 +264,35 @@ def test_the_detection_widget_takes_the_noise_model():
     noise.value = "per-channel"
     own = gl.noise_levels(P, gl.DetectionSettings(noise_model="per-channel"), ("y_p", "x_p"))
     assert not snr.disabled and f"X {own['x_p']:.3g}" in status.value
+
+
+def test_the_same_gear_baseline_judges_each_gear_against_its_own_history():
+    """Gear r's healthy value is its record's departure from its own healthy history (K records that
+    differ by the noise alone), in the history's standard deviations; its cracked value likewise. Built
+    here by hand for one gear from the solver, the errors and the noise streams."""
+    from gearlib.model.manufacturing import manufacturing_errors
+    from gearlib.solvers.diagnostics import diagnostic_indicators
+
+    s = gl.DetectionSettings(n_realisations=20, baseline="same-gear", baseline_records=12, seed=5)
+    q = 1.5e-3
+    st = gl.detection_study(P, [q], [0.1], settings=s, signals=("y_p",), indicators=("fm4", "na4"),
+                            validation=False)
+    errors = manufacturing_errors(P, s.grade, 20, seed=s.seed + 1)  # the cracked gears' own
+    solve = dict(n_revolutions=s.n_revolutions, outputs=("y_p",), samples_per_period=s.samples_per_period,
+                 panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
+    own = error_steady_state(gl.cracked_mesh(P, 0.0).mesh, errors, **solve).averages["y_p"][0]
+    cracked = error_steady_state(gl.cracked_mesh(P, q).mesh, errors, **solve).averages["y_p"][0]
+    sigma = gl.noise_levels(P, s, ("y_p",))["y_p"] / np.sqrt(s.n_revolutions)
+    n = own.size
+    history = own + sigma * gl.noise_stream(s.seed, "y_p", "baseline").normal(size=(20, 12, n))[0]
+    record = own + sigma * gl.noise_stream(s.seed, "y_p", "healthy").normal(size=(20, n))[0]
+    crack = cracked + sigma * gl.noise_stream(s.seed, "y_p", "cracked").normal(size=(20, n))[0]
+    ref = diagnostic_indicators(history, P.z_p).residual_variance.mean()
+    past = diagnostic_indicators(history, P.z_p, reference_variance=ref)
+    for m, name in enumerate(("fm4", "na4")):
+        mean, std = past.value(name).mean(), past.value(name).std(ddof=1)
+        for values, x in ((st.healthy[0, 0, m, 0], record), (st.cracked[0, 0, m, 0, 0], crack)):
+            v = diagnostic_indicators(x, P.z_p, reference_variance=ref).value(name)
+            assert values == pytest.approx((v - mean) / std, rel=1e-9)
+    with pytest.raises(ValueError, match="baseline='own' is invalid"):
+        gl.DetectionSettings(baseline="own")

@@ -68,8 +68,21 @@ def test_same_result_sees_a_difference():
     assert pc.same_result(float("nan"), float("nan")) and not pc.same_result([1, 2], (1, 2))
 
 
-def test_bad_keys_and_abridged_arguments_are_refused():
+def test_bad_keys_and_untaggable_arguments_are_refused():
     with pytest.raises(ValueError, match="key='Forensics search' is invalid"):
         gl.precomputed("Forensics search", _square, 1.0)
-    with pytest.raises(ValueError, match="abridged"):
-        gl.precomputed("big", _square, np.zeros(10_000))
+    with pytest.raises(ValueError, match="type object has no exact text"):
+        gl.precomputed("odd", _square, object())
+
+
+def test_the_tag_tells_calls_apart_that_print_alike():
+    """Arrays are tagged by their bytes and floats exactly: two depth grids that numpy prints alike
+    (8 digits) are two calls."""
+    a = np.linspace(0.2e-3, 1.9e-3, 18)
+    b = a.copy()
+    b[3] += 1e-15
+    assert repr(a) == repr(b)
+    assert pc.call_tag(_square, (a,), {}) != pc.call_tag(_square, (b,), {})
+    assert pc.call_tag(_square, (a,), {}) == pc.call_tag(_square, (a.copy(),), {})
+    assert pc.call_tag(_square, (0.1,), {}) != pc.call_tag(_square, (0.1 + 2 ** -56,), {})
+    assert pc.call_tag(_square, (P,), {}) != pc.call_tag(_square, (P.replace(mu0=0.2),), {})

@@ -28,7 +28,7 @@ number does not depend on what else a call asks for.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -47,7 +47,7 @@ from .cracked_tooth import cracked_mesh
 from .pod import PodCurve, fit_pod
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
-           "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "SENSOR_FLOOR"]
+           "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "SENSOR_FLOOR", "BASELINES"]
 
 #: The signals watched: accelerations of the pinion's and the gear's bearings, and the transmission error.
 DETECTION_SIGNALS = ("y_p", "x_p", "y_g", "x_g", "transmission_error")
@@ -80,6 +80,12 @@ class DetectionSettings:
         ``snr_db`` against each channel's own healthy RMS at the study's mu0), or ``"sensor-floor"``
         (the sensors' own noise, the same absolute sigma on every accelerometer and the encoders'
         quantisation on the transmission error: :data:`SENSOR_FLOOR`; ``snr_db`` is not used).
+    baseline : what a record is judged against (:data:`BASELINES`): ``"fleet"`` (thresholds from other
+        healthy gears: the indicators as they are) or ``"same-gear"`` (condition monitoring: each gear
+        against its own healthy history of ``baseline_records`` records, which differ by the noise
+        alone; an indicator is then its departure from that history in the history's standard
+        deviations, and the threshold a quantile of the healthy gears' departures).
+    baseline_records : records of each gear's healthy history (same-gear baseline), >= 10.
     """
 
     grade: int = 6
@@ -93,6 +99,8 @@ class DetectionSettings:
     gauss_points: int = 4
     seed: int = 2026
     noise_model: str = "common"
+    baseline: str = "fleet"
+    baseline_records: int = 40
 
     def __post_init__(self) -> None:
         checks = (
@@ -110,6 +118,9 @@ class DetectionSettings:
             ("gauss_points", isinstance(self.gauss_points, int) and 1 <= self.gauss_points <= 12, "1 to 12"),
             ("seed", isinstance(self.seed, int) and self.seed >= 0, "an integer >= 0"),
             ("noise_model", self.noise_model in NOISE_MODELS, "one of " + ", ".join(NOISE_MODELS)),
+            ("baseline", self.baseline in BASELINES, "one of " + ", ".join(BASELINES)),
+            ("baseline_records", isinstance(self.baseline_records, int) and 10 <= self.baseline_records <= 1000,
+             "10 to 1000"),
         )
         for name, ok, valid in checks:
             if isinstance(getattr(self, name), bool) or not ok:
@@ -251,7 +262,9 @@ SENSOR_FLOOR = {"acceleration_rms": 0.00015 * 9.80665, "encoder_counts": 20000}
 
 #: What a noise draw is for: the healthy gears' records, the cracked gears', or the independent healthy
 #: gears that check the false-alarm rate (one stream each).
-NOISE_ROLES = ("healthy", "cracked", "validation")
+NOISE_ROLES = ("healthy", "cracked", "validation", "baseline")
+#: What a record is judged against (:attr:`DetectionSettings.baseline`).
+BASELINES = ("fleet", "same-gear")
 
 
 def noise_stream(seed: int, signal: str, role: str) -> np.random.Generator:
@@ -328,9 +341,12 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     if not inds or any(x not in DIAGNOSTIC_INDICATORS for x in inds):
         raise ValueError(f"indicators={indicators!r} is invalid: names from {', '.join(DIAGNOSTIC_INDICATORS)}")
     R, N = s.n_realisations, s.n_revolutions
-    errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed)
+    same_gear = s.baseline == "same-gear"
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
-    errors_v = manufacturing_errors(p, s.grade, R, seed=s.seed + 3) if validation else None
+    # same-gear: the healthy and validation records are the cracked gears' own, before the crack
+    errors_h = errors_c if same_gear else manufacturing_errors(p, s.grade, R, seed=s.seed)
+    errors_v = (errors_c if same_gear else manufacturing_errors(p, s.grade, R, seed=s.seed + 3)) if validation \
+        else None
     healthy = np.empty((mus.size, len(sigs), len(inds), R))
     cracked = np.empty((mus.size, len(sigs), len(inds), d.size, R))
     checks = np.empty((mus.size, len(sigs), len(inds), R)) if validation else np.empty(0)
@@ -338,16 +354,33 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     # One unit draw per signal and role, common to every mu0 and depth (common random numbers),
     # scaled by each mu0's noise level (only the per-channel model's levels move with mu0).
     unit = {(name, role): noise_stream(s.seed, name, role).normal(0.0, 1.0, size=(R, n_samples))
-            for name in sigs for role in NOISE_ROLES if role != "validation" or validation}
+            for name in sigs for role in NOISE_ROLES if role != "baseline" and (role != "validation" or validation)}
+    if same_gear:  # each gear's healthy history: baseline_records records, differing by the noise
+        for name in sigs:
+            unit[name, "baseline"] = noise_stream(s.seed, name, "baseline").normal(
+                0.0, 1.0, size=(R, s.baseline_records, n_samples))
     fixed = None if s.noise_model == "per-channel" else noise_levels(p, s, sigs, tooth)
     sigma = np.empty((mus.size, len(sigs)))
 
     def noisy(averages: NDArray[np.float64], name: str, role: str, level: float) -> NDArray[np.float64]:
         return averages + (level / math.sqrt(N)) * unit[name, role]
 
-    def values_of(x: NDArray[np.float64], reference: float) -> NDArray[np.float64]:
-        v = diagnostic_indicators(x, p.z_p, reference_variance=reference)
+    def values_of(x: NDArray[np.float64], reference: float | NDArray[np.float64]) -> NDArray[np.float64]:
+        if isinstance(reference, float):  # the fleet's one reference variance
+            v = diagnostic_indicators(x, p.z_p, reference_variance=reference)
+        else:  # each gear's own (same-gear baseline), broadcast over its records
+            v = diagnostic_indicators(x, p.z_p)
+            v = replace(v, na4=v.na4 * (v.residual_variance / reference) ** 2)
         return np.array([v.value(ind) for ind in inds])
+
+    history: dict[str, tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]] = {}
+
+    def judged(values: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+        """The fleet's values as they are; the same-gear baseline's as departures from each gear's history."""
+        if not same_gear:
+            return values
+        mean, std, _ = history[name]
+        return (values - mean) / std
 
     for i, mu in enumerate(mus):
         q = p.replace(mu0=float(mu))
@@ -357,7 +390,8 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
         solve = dict(n_revolutions=N, outputs=sigs, samples_per_period=s.samples_per_period, cache=cache,
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
         h = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_h, **solve)
-        v = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve) if errors_v else None
+        v = (h if same_gear else error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve)) \
+            if errors_v else None
         reference: dict[str, float] = {}
         for k, name in enumerate(sigs):
             if noise[name] == 0.0 and not np.any(h.averages[name]):
@@ -367,17 +401,26 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
                     checks[i, k] = np.nan
                 continue
             x = noisy(h.averages[name], name, "healthy", noise[name])
-            # NA4's reference: the mean residual variance of the healthy averages
-            reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p).residual_variance))
-            healthy[i, k] = values_of(x, reference[name])
+            if same_gear:
+                records = h.averages[name][:, None, :] + (noise[name] / math.sqrt(N)) * unit[name, "baseline"]
+                own = diagnostic_indicators(records, p.z_p).residual_variance.mean(axis=-1)  # (R,)
+                past = values_of(records, own[:, None])  # (n_ind, R, K)
+                spread = past.std(axis=-1, ddof=1)
+                history[name] = (past.mean(axis=-1), np.where(spread > 0.0, spread, np.inf), own)
+                reference[name] = own
+            else:
+                # NA4's reference: the mean residual variance of the healthy averages
+                reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p).residual_variance))
+            healthy[i, k] = judged(values_of(x, reference[name]), name)
             if v is not None:
-                checks[i, k] = values_of(noisy(v.averages[name], name, "validation", noise[name]), reference[name])
+                checks[i, k] = judged(values_of(noisy(v.averages[name], name, "validation", noise[name]),
+                                                reference[name]), name)
         for j, depth in enumerate(d):
             c = error_steady_state(cracked_mesh(q, float(depth), tooth=tooth).mesh, errors_c, **solve)
             for k, name in enumerate(sigs):
                 if name in reference:
-                    cracked[i, k, :, j] = values_of(noisy(c.averages[name], name, "cracked", noise[name]),
-                                                    reference[name])
+                    cracked[i, k, :, j] = judged(values_of(noisy(c.averages[name], name, "cracked", noise[name]),
+                                                           reference[name]), name)
     thresholds = np.quantile(healthy, 1.0 - s.false_alarm, axis=-1)
     noise_rms = {name: float(sigma[0, k]) for k, name in enumerate(sigs)}
     return DetectionStudy(p, s, d, mus, sigs, inds, noise_rms, healthy, cracked, thresholds,
