@@ -1,5 +1,7 @@
 """The detection study: thresholds from healthy gears, detection probabilities, smallest detectable cracks."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -296,3 +298,29 @@ def test_the_same_gear_baseline_judges_each_gear_against_its_own_history():
             assert values == pytest.approx((v - mean) / std, rel=1e-9)
     with pytest.raises(ValueError, match="baseline='own' is invalid"):
         gl.DetectionSettings(baseline="own")
+
+
+def test_the_removed_low_orders_reach_the_indicators():
+    """low_shaft_orders is passed to the indicators: the study's FM4 of a healthy gear is that of
+    diagnostic_indicators with the same orders removed, and differs from the default's."""
+    s0 = gl.DetectionSettings(n_realisations=20, low_shaft_orders=0)
+    a = gl.detection_study(P, [1.0e-3], [0.1], settings=s0, signals=("transmission_error",),
+                           indicators=("fm4",), validation=False)
+    b = gl.detection_study(P, [1.0e-3], [0.1], settings=replace(s0, low_shaft_orders=2),
+                           signals=("transmission_error",), indicators=("fm4",), validation=False)
+    assert not np.allclose(a.healthy, b.healthy)
+    # by hand for the first healthy gear: its record, its FM4 with no low orders removed
+    from gearlib.model.manufacturing import manufacturing_errors
+    from gearlib.solvers.diagnostics import diagnostic_indicators
+
+    errors = manufacturing_errors(P, s0.grade, 20, seed=s0.seed)
+    avg = error_steady_state(gl.cracked_mesh(P, 0.0).mesh, errors, n_revolutions=s0.n_revolutions,
+                             outputs=("transmission_error",), samples_per_period=s0.samples_per_period,
+                             panels_per_period=s0.panels_per_period,
+                             gauss_points=s0.gauss_points).averages["transmission_error"][0]
+    sigma = gl.noise_levels(P, s0, ("transmission_error",))["transmission_error"] / np.sqrt(s0.n_revolutions)
+    record = avg + sigma * gl.noise_stream(s0.seed, "transmission_error", "healthy").normal(size=(20, avg.size))[0]
+    fm4 = diagnostic_indicators(record, P.z_p, low_shaft_orders=0).fm4
+    assert a.healthy[0, 0, 0, 0] == pytest.approx(float(fm4), rel=1e-9)
+    with pytest.raises(ValueError, match="low_shaft_orders=11 is invalid"):
+        gl.DetectionSettings(low_shaft_orders=11)

@@ -52,12 +52,12 @@ def test_the_tables_quote_the_results():
     ours, pair = gl.reconstruct(P, "ours"), gl.reconstruct(P, "one pair only")
     ranked = gf.reconstruction_table([pair, ours]).splitlines()
     header = [c.strip() for c in ranked[0].strip("|").split("|")]
-    assert len(header) == 11 and all(len(line.strip("|").split("|")) == 11 for line in ranked)
+    assert len(header) == 9 and all(len(line.strip("|").split("|")) == 9 for line in ranked)
     cells = dict(zip(header, (c.strip() for c in ranked[3].strip("|").split("|"))))  # ours, second
     assert cells["hypothesis"] == "ours" and cells["score"] == f"{ours.score:.3f}"
-    assert cells["friction"] == f"{ours.friction_score:.2f}" and cells["held out"] == f"{ours.held_out_score:.2f}"
+    assert cells["held out"] == f"{ours.held_out_score:.2f}" and cells["Y ratio"] == f"{ours.values['Y peak, with / without']:.2f}"
     assert cells[f"matched (of {len(gl.SCORED)})"] == str(len(ours.matched))
-    assert cells["code at μ0 = 0"] == "1.00" and cells["X without / with"] == "0.00"
+    assert cells["Y₀ / ours"] == "1.00" and cells["code at μ0 = 0"] == "1.00" and cells["X₀ / X"] == "0.00"
     unstable = gf.reconstruction_table([gl.reconstruct(P, "arms in mm")])
     assert "| 1 | arms in mm | -- | -- |" in unstable
     fp = gf.fingerprint_table([ours, pair], ["ours", "one pair"]).splitlines()

@@ -102,24 +102,26 @@ def _control(x: float) -> str:
 
 def reconstruction_table(results: Sequence[Reconstruction], limit: int | None = None) -> str:
     """A Markdown table of the ranked reconstructions, one number a cell: the score (3 decimals, enough
-    to tell the ranks apart) and its friction and
-    frictionless parts, the held-out numbers' score, how many scored numbers match, the Y peak ratio
-    with / without friction, and the three controls (:class:`~gearlib.studies.reconstruction.Reconstruction`):
-    the frictionless Y peak over ours, the friction run's code at mu0 = 0 over the frictionless run, X
-    without friction over X with. A hypothesis without a steady state shows "--" (its reason is
-    :attr:`~gearlib.studies.reconstruction.Reconstruction.note`)."""
+    to tell the ranks apart), the held-out numbers' score, how many scored numbers match, the Y peak
+    ratio with / without friction, and the three controls
+    (:class:`~gearlib.studies.reconstruction.Reconstruction`): the frictionless Y peak over ours, the
+    friction run's code at mu0 = 0 over the frictionless run, X without friction over X with. (The
+    score's friction and frictionless parts are
+    :attr:`~gearlib.studies.reconstruction.Reconstruction.friction_score` and
+    :attr:`~gearlib.studies.reconstruction.Reconstruction.frictionless_score`.) A hypothesis without
+    a steady state shows "--" (its reason is :attr:`~gearlib.studies.reconstruction.Reconstruction.note`)."""
     if not results or not all(isinstance(r, Reconstruction) for r in results):
         raise ValueError("results must be a non-empty sequence of Reconstruction (gearlib.reconstruction_search)")
-    lines = [f"| # | hypothesis | score | friction | no friction | held out | matched (of {len(SCORED)}) "
-             "| Y with / without | Y without / ours | code at μ0 = 0 | X without / with |",
-             "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    lines = [f"| # | hypothesis | score | held out | matched (of {len(SCORED)}) | Y ratio | Y₀ / ours "
+             "| code at μ0 = 0 | X₀ / X |",
+             "| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for k, r in enumerate(results[:limit], start=1):
         if r.stable:
-            cells = [_score(r.score, 3), _score(r.friction_score), _score(r.frictionless_score), _score(r.held_out_score),
-                     str(len(r.matched)), _score(r.values["Y peak, with / without"]), _control(r.control),
-                     _control(r.code_control), _control(r.x_control)]
+            cells = [_score(r.score, 3), _score(r.held_out_score), str(len(r.matched)),
+                     _score(r.values["Y peak, with / without"]), _control(r.control), _control(r.code_control),
+                     _control(r.x_control)]
         else:
-            cells = ["--"] * 9
+            cells = ["--"] * 7
         lines.append(f"| {k} | {text_cell(r.hypothesis.name)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 

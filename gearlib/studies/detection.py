@@ -86,6 +86,9 @@ class DetectionSettings:
         alone; an indicator is then its departure from that history in the history's standard
         deviations, and the threshold a quantile of the healthy gears' departures).
     baseline_records : records of each gear's healthy history (same-gear baseline), >= 10.
+    low_shaft_orders : the shaft orders 1..low_shaft_orders removed with the mesh harmonics from the
+        residual and difference signals (:func:`~gearlib.solvers.diagnostics.diagnostic_indicators`), 0 to 10:
+        what a diagnostician strips as the shafts' own vibration (eccentricity, misalignment).
     """
 
     grade: int = 6
@@ -101,6 +104,7 @@ class DetectionSettings:
     noise_model: str = "common"
     baseline: str = "fleet"
     baseline_records: int = 40
+    low_shaft_orders: int = 2
 
     def __post_init__(self) -> None:
         checks = (
@@ -121,6 +125,8 @@ class DetectionSettings:
             ("baseline", self.baseline in BASELINES, "one of " + ", ".join(BASELINES)),
             ("baseline_records", isinstance(self.baseline_records, int) and 10 <= self.baseline_records <= 1000,
              "10 to 1000"),
+            ("low_shaft_orders", isinstance(self.low_shaft_orders, int) and 0 <= self.low_shaft_orders <= 10,
+             "0 to 10"),
         )
         for name, ok, valid in checks:
             if isinstance(getattr(self, name), bool) or not ok:
@@ -341,6 +347,7 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     if not inds or any(x not in DIAGNOSTIC_INDICATORS for x in inds):
         raise ValueError(f"indicators={indicators!r} is invalid: names from {', '.join(DIAGNOSTIC_INDICATORS)}")
     R, N = s.n_realisations, s.n_revolutions
+    low = s.low_shaft_orders
     same_gear = s.baseline == "same-gear"
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
     # same-gear: the healthy and validation records are the cracked gears' own, before the crack
@@ -367,9 +374,9 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
 
     def values_of(x: NDArray[np.float64], reference: float | NDArray[np.float64]) -> NDArray[np.float64]:
         if isinstance(reference, float):  # the fleet's one reference variance
-            v = diagnostic_indicators(x, p.z_p, reference_variance=reference)
+            v = diagnostic_indicators(x, p.z_p, reference_variance=reference, low_shaft_orders=low)
         else:  # each gear's own (same-gear baseline), broadcast over its records
-            v = diagnostic_indicators(x, p.z_p)
+            v = diagnostic_indicators(x, p.z_p, low_shaft_orders=low)
             v = replace(v, na4=v.na4 * (v.residual_variance / reference) ** 2)
         return np.array([v.value(ind) for ind in inds])
 
@@ -403,14 +410,14 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
             x = noisy(h.averages[name], name, "healthy", noise[name])
             if same_gear:
                 records = h.averages[name][:, None, :] + (noise[name] / math.sqrt(N)) * unit[name, "baseline"]
-                own = diagnostic_indicators(records, p.z_p).residual_variance.mean(axis=-1)  # (R,)
+                own = diagnostic_indicators(records, p.z_p, low_shaft_orders=low).residual_variance.mean(axis=-1)  # (R,)
                 past = values_of(records, own[:, None])  # (n_ind, R, K)
                 spread = past.std(axis=-1, ddof=1)
                 history[name] = (past.mean(axis=-1), np.where(spread > 0.0, spread, np.inf), own)
                 reference[name] = own
             else:
                 # NA4's reference: the mean residual variance of the healthy averages
-                reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p).residual_variance))
+                reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p, low_shaft_orders=low).residual_variance))
             healthy[i, k] = judged(values_of(x, reference[name]), name)
             if v is not None:
                 checks[i, k] = judged(values_of(noisy(v.averages[name], name, "validation", noise[name]),
