@@ -72,7 +72,7 @@ def _canonical(obj: Any) -> str:
 
 def call_tag(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
     """The tag of a call: sha256 of the function's qualified name, the exact text of its arguments
-    (:func:`_canonical`: floats in hex, arrays by their bytes) and gearlib's version."""
+    (floats in hex, arrays by the hash of their bytes, dataclasses field by field) and gearlib's version."""
     from . import __version__
 
     text = f"{fn.__module__}.{fn.__qualname__}|{_canonical(args)}|{_canonical(kwargs)}|{__version__}"
