@@ -69,7 +69,8 @@ class PodCurve:
     def pod(self, depth: ArrayLike) -> NDArray[np.float64]:
         """The fitted probability of detection at ``depth`` (m)."""
         eta = self.intercept + self.slope * np.log(np.asarray(depth, dtype=float))
-        return self.floor + (1.0 - self.floor) / (1.0 + np.exp(-eta))
+        with np.errstate(over="ignore"):  # exp(-eta) = inf is the logistic's limit 0, exactly
+            return self.floor + (1.0 - self.floor) / (1.0 + np.exp(-eta))
 
     def band(self, depth: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Pointwise 95 % two-sided confidence band of the PoD at ``depth`` (m), delta method on the
@@ -79,13 +80,15 @@ class PodCurve:
         var = self.covariance[0, 0] + 2.0 * x * self.covariance[0, 1] + x * x * self.covariance[1, 1]
         half = 1.959963984540054 * np.sqrt(np.maximum(var, 0.0))
         f = self.floor
-        return f + (1.0 - f) / (1.0 + np.exp(-(eta - half))), f + (1.0 - f) / (1.0 + np.exp(-(eta + half)))
+        with np.errstate(over="ignore"):  # as in pod
+            return f + (1.0 - f) / (1.0 + np.exp(-(eta - half))), f + (1.0 - f) / (1.0 + np.exp(-(eta + half)))
 
 
 def _model(eta: NDArray[np.float64], floor: float) -> tuple[NDArray[np.float64], ...]:
     """PoD p, the score factor q = (dp / d eta) / (p (1 - p)) and the information weight per trial
     q dp / d eta, in forms that stay finite where the logistic saturates (1 - p = (1 - f)(1 - s))."""
-    s = 1.0 / (1.0 + np.exp(-eta))
+    with np.errstate(over="ignore"):  # far below the curve exp(-eta) = inf, and s = 0 exactly
+        s = 1.0 / (1.0 + np.exp(-eta))
     p = floor + (1.0 - floor) * s
     q = np.ones_like(s) if floor == 0.0 else s / p
     return p, q, (1.0 - floor) * s * (1.0 - s) * q

@@ -1,5 +1,6 @@
 """What nbval may skip: only widget views and timings, each with its reason in the cell's metadata."""
 
+import json
 import math
 from pathlib import Path
 
@@ -120,3 +121,14 @@ def test_no_two_glued_figures_of_a_chapter_are_the_same_image(path):
     same = [(a, b) for i, (a, x) in enumerate(images) for b, y in images[i + 1:]
             if x.shape == y.shape and (x != y).any(axis=-1).mean() < SAME_IMAGE_FRACTION]
     assert same == []
+
+
+@pytest.mark.parametrize("chapter", sorted((Path(__file__).resolve().parents[2] / "book").glob("*.ipynb")),
+                         ids=lambda p: p.name)
+def test_no_chapter_shows_a_warning_or_an_error_stream(chapter):
+    """A reader never sees a RuntimeWarning or a traceback on the page (and a stored path would differ
+    on another machine): no stored output is a stderr stream."""
+    cells = json.loads(chapter.read_text())["cells"]
+    shown = ["".join(o.get("text", ""))[:120] for c in cells if c["cell_type"] == "code"
+             for o in c.get("outputs", []) if o.get("output_type") == "stream" and o.get("name") == "stderr"]
+    assert shown == []
