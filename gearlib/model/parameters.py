@@ -73,8 +73,8 @@ from typing import Any, Literal, TypeVar
 
 from .involute import contact_path
 
-__all__ = ["GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "parse_assignment", "parameters_of",
-           "takes_model"]
+__all__ = ["GearParameters", "PARAMETER_NAMES", "TABLE_1_FIELDS", "FRICTION_ONLY_FIELDS", "parse_assignment",
+           "parameters_of", "takes_model"]
 
 #: The fields that make a pair the paper's: Table 1, its load, and the paper's stiffness per tooth pair.
 TABLE_1_FIELDS = ("z_p", "z_g", "r_p", "r_g", "m_p", "m_g", "n_p_rpm", "alpha_deg", "h_a", "T_p", "T_g", "k_pair")
@@ -313,6 +313,13 @@ def _valid_ranges_section() -> str:
 GearParameters.__doc__ = (GearParameters.__doc__ or "").rstrip() + "\n" + _valid_ranges_section()
 
 PARAMETER_NAMES: tuple[str, ...] = tuple(f.name for f in fields(GearParameters))
+
+#: The fields that act only through friction (with mu0 = 0 they change nothing): what the linear modal
+#: analysis cannot see (gearlib.studies.scorecard) and what leaves a frictionless run as it is
+#: (gearlib.studies.reconstruction).
+FRICTION_ONLY_FIELDS: frozenset[str] = frozenset({
+    "friction_torque_sign", "friction_load_sharing", "friction_sign_width", "sliding_velocity_source",
+    "friction_arm_scale", "sliding_pinion_speed_scale", "friction_direction"})
 _DEFAULTS: dict[str, Any] = {f.name: f.default for f in fields(GearParameters)}
 
 

@@ -9,7 +9,7 @@ The paper's headline is a difference between two runs, without and with friction
 a model written in steps may have computed them with two codes: the friction run needs each pair's
 normal force, which the frictionless code never had. So a :class:`Hypothesis` says which run a
 reading changes (``run``): both, the friction run only, or the frictionless run only. A reading that
-changes only friction terms (:data:`FRICTION_ONLY_FIELDS`) has one variant: without friction it does
+changes only friction terms (:data:`~gearlib.model.parameters.FRICTION_ONLY_FIELDS`) has one variant: without friction it does
 nothing. A plotted velocity is tried in both runs only: one run in m/s and the other in m/s^2 would
 make every ratio carry a unit.
 
@@ -44,7 +44,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..model.parameters import GearParameters
+from ..model.parameters import FRICTION_ONLY_FIELDS, GearParameters
 from ..model.system import Model, as_parameters, gear_system, model_constants
 from ..paper import FRICTION_PEAK_FACTOR, PAPER
 from ..solvers.periodic import ParametricInstabilityError, SteadyState
@@ -55,7 +55,7 @@ from ..solvers.spectra import harmonic_amplitudes
 from .comparison import steady_response
 from .parallel import map_points
 
-__all__ = ["Hypothesis", "HYPOTHESES", "READINGS", "RUNS", "FRICTION_ONLY_FIELDS", "QUANTITIES", "FINGERPRINT",
+__all__ = ["Hypothesis", "HYPOTHESES", "READINGS", "RUNS", "QUANTITIES", "FINGERPRINT",
            "HELD_OUT", "SCORED", "MATCH_FACTOR", "Reconstruction", "reconstruct", "reconstruction_search",
            "fingerprint", "response_summary", "BEST_RECONSTRUCTION", "printed_x_acceleration", "X_CONTROL_LIMIT",
            "reconstruction_candidates", "best_reconstruction"]
@@ -83,12 +83,6 @@ RUNS = ("both", "with friction", "without friction")
 _CASES = ("without_friction", "with_friction")
 _RUN_CASES = {"both": _CASES, "with friction": ("with_friction",), "without friction": ("without_friction",)}
 _RUN_SUFFIX = {"both": "", "with friction": " (friction run only)", "without friction": " (frictionless run only)"}
-
-#: Parameters that act only through friction: a reading changing only these leaves the frictionless
-#: run as it is, so it has no run-specific variants.
-FRICTION_ONLY_FIELDS = frozenset({"friction_torque_sign", "friction_load_sharing", "friction_sign_width",
-                                  "sliding_velocity_source", "friction_arm_scale", "sliding_pinion_speed_scale",
-                                  "friction_direction"})
 
 _ORDERS = 3
 #: Start-up transient: time integrated from rest (undeflected, at nominal speed) for this long, s.
@@ -153,6 +147,12 @@ class Hypothesis:
         return "rest" if any(r.start == "rest" for r in self._covering(case)) else "steady"
 
     @property
+    def changed_fields(self) -> frozenset[str]:
+        """The parameters its readings change, in either run."""
+        return frozenset(k for r in self.readings
+                         for k in (set(r.changes) | set(r.change_fn(GearParameters()) if r.change_fn else ())))
+
+    @property
     def reading_names(self) -> tuple[str, ...]:
         """The names of the readings without their run (``"Eq. 8 per pair"`` for each run of it)."""
         return tuple(r.name[: len(r.name) - len(_RUN_SUFFIX[r.run])] for r in self.readings)
@@ -209,8 +209,7 @@ def _has_run_variants(h: Hypothesis) -> bool:
     the frictionless run, and is read in the unit both runs share (not the velocity)."""
     if h.name == "ours" or h.quantity == "velocity":
         return False
-    fields = set(h.changes) | set(h.change_fn(GearParameters()) if h.change_fn else ())
-    return bool(fields - FRICTION_ONLY_FIELDS) or h.quantity != "acceleration" or h.start != "steady"
+    return bool(h.changed_fields - FRICTION_ONLY_FIELDS) or h.quantity != "acceleration" or h.start != "steady"
 
 
 def _in_run(h: Hypothesis, run: str) -> Hypothesis:
@@ -566,8 +565,8 @@ def best_reconstruction(results: Sequence[Reconstruction]) -> Reconstruction:
     return candidates[0]
 
 
-def _fields_in(h: Hypothesis, case: str) -> set[str]:
-    return {k for r in h._covering(case) for k in (set(r.changes) | set(r.change_fn(GearParameters()) if r.change_fn else ()))}
+def _fields_in(h: Hypothesis, case: str) -> frozenset[str]:
+    return frozenset().union(*(r.changed_fields for r in h._covering(case)))
 
 
 def _combined(a: Hypothesis, b: Hypothesis) -> Hypothesis | None:

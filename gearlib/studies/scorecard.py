@@ -19,7 +19,7 @@ from ..model.geometry import gear_geometry
 from .identification import DEFAULT_FIT_MODES, eigenvalue_list_hz, fit_bearing_stiffness, highest_mode_bound_hz
 from ..solvers.modal import modal_analysis
 from ..paper import FRICTION_PEAK_FACTOR, PAPER, PAPER_FIGURES
-from ..model.parameters import GearParameters, takes_model
+from ..model.parameters import FRICTION_ONLY_FIELDS, GearParameters, takes_model
 from ..solvers.response import Response
 from .comparison import FrictionComparison, friction_comparison
 from ..model.system import gear_system
@@ -126,9 +126,7 @@ def _bearing_fit(p: GearParameters) -> tuple[float, float, tuple[int, int]]:
 
 #: Fields the fit cannot see: the bearing stiffness it solves for, and friction, which the mean
 #: (modal) system leaves out by definition (:meth:`gearlib.model.system.GearSystem.mean_coefficients`).
-_NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", "friction_torque_sign", "friction_load_sharing",
-                   "friction_sign_width", "sliding_velocity_source", "friction_arm_scale",
-                   "sliding_pinion_speed_scale", "friction_direction")
+_NOT_IN_THE_FIT = ("k_bx", "k_by", "mu0", *sorted(FRICTION_ONLY_FIELDS))
 
 
 @takes_model
