@@ -51,6 +51,7 @@ chapters:
       - file: book/api/api_studies_comparison
       - file: book/api/api_studies_cracked_tooth
       - file: book/api/api_studies_detection
+      - file: book/api/api_studies_detection_sensitivity
       - file: book/api/api_studies_forensics
       - file: book/api/api_studies_identification
       - file: book/api/api_studies_modal_studies

@@ -35,7 +35,8 @@ A cracked tooth
     ``condition_indicators``.
 Detection
     ``manufacturing_errors``, ``diagnostic_indicators``, ``DetectionSettings``, ``detection_study``,
-    ``fit_pod`` (a90 and a90/95 from hit/miss data).
+    ``fit_pod`` (a90 and a90/95 from hit/miss data), ``detection_sensitivity`` (a90/95 under each
+    assumption varied one at a time).
 Sweeps and executors
     ``speed_sweep``, ``stability_map``, ``identification_study``, ``map_points`` (every parameter
     study takes ``executor=``, any ``concurrent.futures.Executor``).
@@ -154,8 +155,10 @@ EXPORTS: dict[str, tuple[str, ...]] = {
                                   "StiffnessModelResult", "StiffnessModelComparison", "stiffness_model_comparison"),
     ".studies.pod": ("PodCurve", "fit_pod", "Z_95"),
     ".studies.detection": ("DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy",
-                           "detection_study", "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "BASELINES",
+                           "detection_study", "detection_studies", "SOLVE_FIELDS", "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "BASELINES",
                            "SENSOR_FLOOR"),
+    ".studies.detection_sensitivity": ("Assumption", "SENSITIVITY_ASSUMPTIONS", "SensitivityRow",
+                                       "DetectionSensitivity", "detection_sensitivity"),
 }
 
 __getattr__, __dir__, __all__ = attach(__name__, {k.lstrip("."): v for k, v in EXPORTS.items()})

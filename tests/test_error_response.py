@@ -136,3 +136,23 @@ def test_the_hunting_period_and_the_basis_rebuild_the_error():
     # periodic with the hunting period, not with a revolution of either wheel
     np.testing.assert_allclose(error_amplitudes(P, err, j + H), amp, rtol=0, atol=1e-9 * np.abs(amp).max())
     assert np.abs(error_amplitudes(P, err, j + P.z_p) - amp).max() > 1e-7
+
+
+def test_an_average_past_the_hunting_period_is_the_mean_of_the_records():
+    # The shortcut (one hunting period marched, revolutions weighted by how often they recur) must equal
+    # the plain mean of the N revolutions actually marched, for N not a multiple of the hunting period.
+    err = gl.manufacturing_errors(P, 8, 2, seed=5)
+    n_hunt = gl.hunting_period(P) // P.z_p
+    N = 2 * n_hunt + 7
+    es = error_steady_state(P, err, n_revolutions=N, samples_per_period=8, records=True,
+                            panels_per_period=4, gauss_points=3, outputs=("y_p", "transmission_error"))
+    short = error_steady_state(P, err, n_revolutions=N, samples_per_period=8, panels_per_period=4,
+                               gauss_points=3, outputs=("y_p", "transmission_error"))
+    spr = P.z_p * 8
+    for name in ("y_p", "transmission_error"):
+        mean = es.records[name].reshape(2, N, spr).mean(axis=1)
+        np.testing.assert_allclose(short.averages[name], mean, rtol=0, atol=1e-10 * np.abs(mean).max())
+        np.testing.assert_allclose(es.averages[name], mean, rtol=0, atol=1e-10 * np.abs(mean).max())
+        # and it is not the average of the first hunting period alone
+        first = es.records[name][:, :n_hunt * spr].reshape(2, n_hunt, spr).mean(axis=1)
+        assert np.abs(first - mean).max() > 1e-6 * np.abs(mean).max()

@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, demodulate, difference_signals
 from ..solvers.indicators import order_amplitudes
 from ..studies.detection import SIGNAL_LABELS, DetectionStudy
-from ..studies.pod import PodCurve
+from ..studies.detection_sensitivity import DetectionSensitivity
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.ticker import MaxNLocator
 
@@ -25,15 +25,10 @@ from ._tables import text_cell
 
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
            "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table",
-           "a9095_table", "indicator_spread_figure"]
+           "a9095_table", "indicator_spread_figure", "sensitivity_table"]
 
 #: Short names of the signals, for table columns.
 SIGNAL_SHORT = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
-
-
-def _quotable_a9095(study: DetectionStudy, curve: PodCurve) -> float | None:
-    """The curve's a90/95, m, where a table may quote it: fitted and within the depths studied."""
-    return curve.a90_95 if curve.converged and curve.a90_95 <= study.depths[-1] else None
 
 
 #: How each indicator is written.
@@ -156,7 +151,7 @@ def pod_curve_figure(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_
                 lo, hi = c.band(a)
                 ax.fill_between(a * 1e3, lo, hi, color=color, alpha=0.15, lw=0)
                 ax.plot(a * 1e3, c.pod(a), color=color, ls=ls, lw=1.4)
-                if _quotable_a9095(study, c) is not None:
+                if np.isfinite(study.a90_95(sig, i)):
                     ax.axvline(c.a90_95 * 1e3, color=color, ls=ls, lw=1.0, ymax=0.3)
         ax.axhline(0.9, color="black", ls=":", lw=1.0)
         ax.set_ylim(-0.03, 1.03)
@@ -176,7 +171,7 @@ def pod_table(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
     for sig in signals:
         for i in (range(study.mu0.size) if mu_indices is None else mu_indices):
             c = study.pod_curve(sig, None, i)
-            ok = _quotable_a9095(study, c) is not None
+            ok = bool(np.isfinite(study.a90_95(sig, i)))
             rate, (lo, hi) = study.false_alarm_check(sig, None, i)
             a90 = f"{c.a90 * 1e3:.2f}" if ok else "--"
             a95 = f"{c.a90_95 * 1e3:.2f}" if ok else "--"
@@ -201,9 +196,28 @@ def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = 
         cells = []
         for sg in signals:
             for i in (int(a[0]) for a in at):
-                a = _quotable_a9095(st, st.pod_curve(sg, None, i))
-                cells.append("--" if a is None else f"{a * 1e3:.2f}")
+                a = st.a90_95(sg, i)
+                cells.append(f"{a * 1e3:.2f}" if np.isfinite(a) else "--")
         rows.append(f"| {text_cell(label)} | " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
+def sensitivity_table(sensitivity: DetectionSensitivity) -> str:
+    """A Markdown table of a90/95 (mm) under each assumption of a
+    :class:`~gearlib.studies.detection_sensitivity.DetectionSensitivity`: a row per assumption ("name:
+    value"; the book's settings first, in bold), a column per signal and friction coefficient. "--":
+    none within the depths studied."""
+    sens = sensitivity
+    if not isinstance(sens, DetectionSensitivity):
+        raise ValueError("sensitivity must be a DetectionSensitivity (gearlib.detection_sensitivity)")
+    cols = [f"{SIGNAL_SHORT[sg]}, $\\mu_0$ = {m:g}" for sg in sens.signals for m in sens.mu0]
+    rows = [f"| assumption | {' | '.join(cols)} |", "| --- |" + " ---: |" * len(cols)]
+    for n, r in enumerate(sens.rows):
+        label = text_cell(f"{r.assumption.name}: {r.assumption.value}")
+        cells = [f"{a * 1e3:.2f}" if np.isfinite(a) else "--" for a in r.a90_95.ravel()]
+        if n == 0:
+            label, cells = f"**{label}**", [f"**{c}**" for c in cells]
+        rows.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(rows)
 
 

@@ -288,9 +288,12 @@ def error_amplitudes(p: GearParameters, errors: ManufacturingErrors, periods: Ar
     out = [pair0, pair1]
     for E, phase, w in ((errors.pinion_eccentricity, errors.pinion_phase, w_p),
                         (errors.gear_eccentricity, errors.gear_phase, w_g)):
-        angle = w * T * j[None, :] + phase[:, None]
-        out += [E[:, None] * np.sin(angle), E[:, None] * np.cos(angle)]
-    return np.stack(out, axis=0).transpose(2, 0, 1)
+        # sin and cos of w T j + phase by the angle sum: the periods' and the gears' terms apart
+        # (R + n_periods evaluations, not R n_periods)
+        sj, cj = np.sin(w * T * j)[None, :], np.cos(w * T * j)[None, :]
+        sp, cp = (E * np.sin(phase))[:, None], (E * np.cos(phase))[:, None]
+        out += [cp * sj + sp * cj, cp * cj - sp * sj]
+    return np.ascontiguousarray(np.stack(out, axis=0).transpose(2, 0, 1))
 
 
 @takes_model

@@ -92,6 +92,31 @@ def _outputs(out_maps: Mapping[int, NDArray[np.float64]], kinds: NDArray[np.int_
     return out.reshape(n_out, R, n_periods * spp)
 
 
+def _revolution_step(Phi: Mapping[int, NDArray[np.float64]], c: Mapping[int, NDArray[np.float64]],
+                     G: Mapping[int, NDArray[np.float64]], classes: NDArray[np.int_]):
+    """The map of a whole revolution, w -> Psi w + d + B u, for the period classes of one revolution
+    (``classes``, in order) and its error amplitudes u stacked as (z 6, R): Psi the product of the
+    periods' monodromies, and d, B what each period's forcing c_k + G_k u_j becomes at the revolution's
+    end (the later periods' monodromies applied to it)."""
+    n = next(iter(Phi.values())).shape[0]
+    A = np.eye(n)
+    d = np.zeros(n)
+    blocks = [np.empty(0)] * len(classes)
+    for jj in range(len(classes) - 1, -1, -1):
+        k = int(classes[jj])
+        blocks[jj] = A @ G[k]
+        d += A @ c[k]
+        A = A @ Phi[k]
+    Psi, B = A, np.concatenate(blocks, axis=1)  # (n, n), (n, z 6)
+
+    def step(w: NDArray[np.float64], u: NDArray[np.float64]) -> NDArray[np.float64]:
+        # einsum, not @: a threaded BLAS wakes its threads for each of these small products, and on a
+        # 2-core machine that cost 20 times the product itself (benchmarks/README.md)
+        return np.einsum("ij,jr->ir", Psi, w) + d[:, None] + np.einsum("ij,jr->ir", B, u)
+
+    return step
+
+
 def error_steady_state(
     model: RevolutionMesh | Model,
     errors: ManufacturingErrors,
@@ -170,40 +195,62 @@ def error_steady_state(
     # hunting period's monodromy gives the fixed point instead.
     L = math.ceil(math.log(1e-16) / math.log(rho)) if rho > 0.0 else 1
     start = -L * z if L * z < H else 0
-    periods = np.arange(start, N * z)
+    # Past the hunting period the revolutions repeat, so an average over more of them is a weighted
+    # average over one hunting period's: only M revolutions are marched (all N for the records).
+    M = N if records else min(N, H // z)
+    weights = np.bincount(np.arange(N) % (H // z), minlength=M)[:M] / N
+    periods = np.arange(start, M * z)
     u_all = error_amplitudes(p, errors, periods)  # (n_periods, 6, R)
-    kind = classes[periods % z]
-    # each period's forcing c_k + G_k u_j, for all periods of a class at once
-    forcing = np.empty((periods.size, n, R))
-    for k in used:
-        J = np.flatnonzero(kind == k)
-        forcing[J] = c[k][None, :, None] + np.matmul(G[k][None], u_all[J])
-    w = np.zeros((n, R))
     first = -start
+    step = _revolution_step(Phi, c, G, classes[:z])
+
+    def revolution_inputs(r: int) -> NDArray[np.float64]:
+        """The error amplitudes of revolution r (0: the one from t = 0) as one (z 6, R) block."""
+        i = first + r * z
+        return u_all[i:i + z].reshape(-1, R)
+
+    w = np.zeros((n, R))
     if start == 0:  # march the hunting period once, then solve for the fixed point
-        for j in range(H):
-            k = classes[j % z]
-            w = Phi[k] @ w + c[k][:, None] + G[k] @ error_amplitudes(p, errors, [j])[0]
+        hunting_inputs = error_amplitudes(p, errors, np.arange(H))
+        for r in range(H // z):
+            w = step(w, hunting_inputs[r * z:(r + 1) * z].reshape(-1, R))
         w = np.linalg.solve(np.eye(n) - np.linalg.matrix_power(revolution, H // z), w)
     else:
-        for i in range(first):
-            w = Phi[kind[i]] @ w + forcing[i]
+        for r in range(-L, 0):
+            w = step(w, revolution_inputs(r))
 
     n_pos = sys_.n_positions(reduced=True)
     out_maps = {k: _output_maps(m, n_pos, outs) for k, m in maps.items()}
     spp = s.samples_per_period
-    states = np.empty((N * z, n, R))  # the state at the start of each period of the window
-    for j in range(N * z):
-        states[j] = w
-        w = Phi[kind[first + j]] @ w + forcing[first + j]
-    window = slice(first, first + N * z)
-    # the augmented state (z, 1, u) of each period, averaged over the revolutions
-    mean_w = np.concatenate((states.reshape(N, z, n, R).mean(axis=0), np.ones((z, 1, R)),
-                             u_all[window].reshape(N, z, -1, R).mean(axis=0)), axis=1)
-    avg = _outputs(out_maps, classes, mean_w, len(outs), spp)
+    window = slice(first, first + M * z)
+    mean_u = np.tensordot(weights, u_all[window].reshape(M, z, -1, R), axes=1)  # (z, 6, R)
     rec = None
-    if records:
-        aug = np.concatenate((states, np.ones((N * z, 1, R)), u_all[window]), axis=1)
+    if records:  # every period's state, for the record
+        kind = classes[periods % z]
+        states = np.empty((M * z, n, R))  # the state at the start of each period of the window
+        for j in range(M * z):
+            states[j] = w
+            k = kind[first + j]
+            w = Phi[k] @ w + c[k][:, None] + G[k] @ u_all[first + j]
+        mean_states = np.tensordot(weights, states.reshape(M, z, n, R), axes=1)
+        aug = np.concatenate((states, np.ones((M * z, 1, R)), u_all[window]), axis=1)
         rec = _outputs(out_maps, kind[window], aug, len(outs), spp)
+    else:
+        # The average of the states at a revolution's period starts obeys the period recursion itself,
+        # forced by the averaged errors: so the revolutions are marched whole (one product each) and
+        # one mean revolution period by period.
+        start_mean = np.zeros((n, R))
+        for r in range(M):
+            start_mean += weights[r] * w
+            w = step(w, revolution_inputs(r))
+        mean_states = np.empty((z, n, R))
+        m = start_mean
+        for jj in range(z):
+            mean_states[jj] = m
+            k = classes[jj]
+            m = Phi[k] @ m + c[k][:, None] + G[k] @ mean_u[jj]
+    # the augmented state (z, 1, u) of each period, averaged over the revolutions
+    mean_w = np.concatenate((mean_states, np.ones((z, 1, R)), mean_u), axis=1)
+    avg = _outputs(out_maps, classes, mean_w, len(outs), spp)
     return ErrorSteadyState(p, mesh, errors, N, spp, dict(zip(outs, avg)),
                             dict(zip(outs, rec)) if rec is not None else {}, rho, first // z)

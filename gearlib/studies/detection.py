@@ -28,6 +28,7 @@ number does not depend on what else a call asks for.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -47,6 +48,7 @@ from .cracked_tooth import cracked_mesh
 from .pod import PodCurve, fit_pod
 
 __all__ = ["DETECTION_SIGNALS", "SIGNAL_LABELS", "DetectionSettings", "DetectionStudy", "detection_study",
+           "detection_studies", "SOLVE_FIELDS",
            "noise_levels", "noise_stream", "NOISE_ROLES", "NOISE_MODELS", "SENSOR_FLOOR", "BASELINES"]
 
 #: The signals watched: accelerations of the pinion's and the gear's bearings, and the transmission error.
@@ -207,6 +209,13 @@ class DetectionStudy:
         n = np.full(self.depths.size, self.settings.n_realisations)
         return fit_pod(self.depths, self.hits(signal, indicator, mu_index), n, floor=min(floor, 0.5))
 
+    def a90_95(self, signal: str, mu_index: int = 0) -> float:
+        """The signal's a90/95 at ``mu0[mu_index]`` by any indicator at the familywise thresholds, m,
+        where it can be quoted: NaN where the PoD fit does not exist or the bound lies beyond the
+        deepest crack studied."""
+        curve = self.pod_curve(signal, None, mu_index)
+        return curve.a90_95 if curve.converged and curve.a90_95 <= self.depths[-1] else math.nan
+
     def false_alarm_check(self, signal: str, indicator: str | None = None,
                           mu_index: int = 0) -> tuple[float, tuple[float, float]]:
         """The false-alarm rate of the thresholds on the independent healthy gears (:attr:`validation`)
@@ -324,6 +333,12 @@ def _checked_depths(p: GearParameters, depths: ArrayLike, tooth: ToothProperties
     return d
 
 
+#: The settings that decide a study's solves (the gears drawn, the revolutions averaged, the quadrature);
+#: the others decide only what is made of the same responses (noise, thresholds, baseline, orders removed).
+SOLVE_FIELDS = ("grade", "n_revolutions", "n_realisations", "samples_per_period", "panels_per_period",
+                "gauss_points", "seed")
+
+
 def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = None, *,
                     settings: DetectionSettings | None = None,
                     signals: tuple[str, ...] = DETECTION_SIGNALS,
@@ -334,9 +349,33 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     :data:`~gearlib.model.tooth_stiffness.STIFFNESS_MODELS` by :meth:`ToothProperties.from_model`;
     default the book's), scaled to the paper's mean mesh stiffness as in :func:`cracked_mesh`.
     ``validation`` adds R more healthy gears, drawn independently, on which the false-alarm rate of the
-    thresholds is measured (:meth:`DetectionStudy.false_alarm_check`; one more solve per mu0)."""
+    thresholds is measured (:meth:`DetectionStudy.false_alarm_check`; one more solve per mu0).
+    :func:`detection_studies` makes several studies of one solve."""
+    return detection_studies(model, depths, mu0, settings=(DetectionSettings() if settings is None else settings,),
+                             signals=signals, indicators=indicators, tooth=tooth, validation=validation)[0]
+
+
+def detection_studies(model: Model, depths: ArrayLike, mu0: ArrayLike | None = None, *,
+                      settings: Sequence[DetectionSettings],
+                      signals: tuple[str, ...] = DETECTION_SIGNALS,
+                      indicators: tuple[str, ...] = DIAGNOSTIC_INDICATORS,
+                      tooth: ToothProperties | None = None, validation: bool = True,
+                      cache: PropagatorCache | None = None) -> tuple[DetectionStudy, ...]:
+    """:func:`detection_study` under each of ``settings`` from one set of solves: the gears' responses
+    are solved once and each settings' noise, thresholds, baseline and orders removed applied to them.
+    Each study is the one :func:`detection_study` gives for its settings, to the last digit (tested).
+    The settings must agree in :data:`SOLVE_FIELDS` (a ValueError names the first that differs).
+    ``cache``: the period maps, shared with other calls on the same mesh (other grades or averages)."""
     p = as_parameters(model)
-    s = DetectionSettings() if settings is None else settings
+    runs = tuple(settings)
+    if not runs or not all(isinstance(x, DetectionSettings) for x in runs):
+        raise ValueError(f"settings={settings!r} is invalid: one or more DetectionSettings")
+    s = runs[0]
+    for name in SOLVE_FIELDS:
+        values = {getattr(x, name) for x in runs}
+        if len(values) > 1:
+            raise ValueError(f"settings disagree in {name} ({sorted(values)}): one solve serves only settings "
+                             f"that share {', '.join(SOLVE_FIELDS)}")
     d = _checked_depths(p, depths, tooth)
     mus = np.asarray((0.0, p.mu0) if mu0 is None else mu0, dtype=float).ravel()
     if mus.size == 0 or np.any(~np.isfinite(mus)) or np.any(mus < 0.0) or np.any(mus > 1.0):
@@ -347,88 +386,125 @@ def detection_study(model: Model, depths: ArrayLike, mu0: ArrayLike | None = Non
     if not inds or any(x not in DIAGNOSTIC_INDICATORS for x in inds):
         raise ValueError(f"indicators={indicators!r} is invalid: names from {', '.join(DIAGNOSTIC_INDICATORS)}")
     R, N = s.n_realisations, s.n_revolutions
-    low = s.low_shaft_orders
-    same_gear = s.baseline == "same-gear"
+    fleet = any(x.baseline == "fleet" for x in runs)
     errors_c = manufacturing_errors(p, s.grade, R, seed=s.seed + 1)
-    # same-gear: the healthy and validation records are the cracked gears' own, before the crack
-    errors_h = errors_c if same_gear else manufacturing_errors(p, s.grade, R, seed=s.seed)
-    errors_v = (errors_c if same_gear else manufacturing_errors(p, s.grade, R, seed=s.seed + 3)) if validation \
-        else None
-    healthy = np.empty((mus.size, len(sigs), len(inds), R))
-    cracked = np.empty((mus.size, len(sigs), len(inds), d.size, R))
-    checks = np.empty((mus.size, len(sigs), len(inds), R)) if validation else np.empty(0)
+    # the fleet's healthy and validation gears are others; same-gear's, the cracked gears before the crack
+    errors_h = manufacturing_errors(p, s.grade, R, seed=s.seed) if fleet else None
+    errors_v = manufacturing_errors(p, s.grade, R, seed=s.seed + 3) if fleet and validation else None
     n_samples = p.z_p * s.samples_per_period
-    # One unit draw per signal and role, common to every mu0 and depth (common random numbers),
-    # scaled by each mu0's noise level (only the per-channel model's levels move with mu0).
+    # One unit draw per signal and role, common to every mu0, depth and settings (common random numbers),
+    # scaled by each one's noise level (only the per-channel model's levels move with mu0).
     unit = {(name, role): noise_stream(s.seed, name, role).normal(0.0, 1.0, size=(R, n_samples))
             for name in sigs for role in NOISE_ROLES if role != "baseline" and (role != "validation" or validation)}
-    if same_gear:  # each gear's healthy history: baseline_records records, differing by the noise
-        for name in sigs:
-            unit[name, "baseline"] = noise_stream(s.seed, name, "baseline").normal(
-                0.0, 1.0, size=(R, s.baseline_records, n_samples))
-    fixed = None if s.noise_model == "per-channel" else noise_levels(p, s, sigs, tooth)
-    sigma = np.empty((mus.size, len(sigs)))
-
-    def noisy(averages: NDArray[np.float64], name: str, role: str, level: float) -> NDArray[np.float64]:
-        return averages + (level / math.sqrt(N)) * unit[name, role]
-
-    def values_of(x: NDArray[np.float64], reference: float | NDArray[np.float64]) -> NDArray[np.float64]:
-        if isinstance(reference, float):  # the fleet's one reference variance
-            v = diagnostic_indicators(x, p.z_p, reference_variance=reference, low_shaft_orders=low)
-        else:  # each gear's own (same-gear baseline), broadcast over its records
-            v = diagnostic_indicators(x, p.z_p, low_shaft_orders=low)
-            v = replace(v, na4=v.na4 * (v.residual_variance / reference) ** 2)
-        return np.array([v.value(ind) for ind in inds])
-
-    history: dict[str, tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]] = {}
-
-    def judged(values: NDArray[np.float64], name: str) -> NDArray[np.float64]:
-        """The fleet's values as they are; the same-gear baseline's as departures from each gear's history."""
-        if not same_gear:
-            return values
-        mean, std, _ = history[name]
-        return (values - mean) / std
-
+    for K in sorted({x.baseline_records for x in runs if x.baseline == "same-gear"}):
+        for name in sigs:  # each gear's healthy history: K records, differing by the noise
+            unit[name, "baseline", K] = noise_stream(s.seed, name, "baseline").normal(
+                0.0, 1.0, size=(R, K, n_samples))
+    evaluations = [_Evaluation(p, x, sigs, inds, d.size, mus.size, validation, tooth) for x in runs]
+    cache = PropagatorCache() if cache is None else cache
     for i, mu in enumerate(mus):
         q = p.replace(mu0=float(mu))
-        noise = fixed if fixed is not None else noise_levels(q, s, sigs, tooth)
-        sigma[i] = [noise[name] for name in sigs]
-        cache = PropagatorCache()
         solve = dict(n_revolutions=N, outputs=sigs, samples_per_period=s.samples_per_period, cache=cache,
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
-        h = error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_h, **solve)
-        v = (h if same_gear else error_steady_state(cracked_mesh(q, 0.0, tooth=tooth).mesh, errors_v, **solve)) \
-            if errors_v else None
-        reference: dict[str, float] = {}
-        for k, name in enumerate(sigs):
-            if noise[name] == 0.0 and not np.any(h.averages[name]):
-                # no signal and no noise (X without friction, per-channel model): nothing to detect
-                healthy[i, k] = cracked[i, k] = np.nan
-                if v is not None:
-                    checks[i, k] = np.nan
-                continue
-            x = noisy(h.averages[name], name, "healthy", noise[name])
-            if same_gear:
-                records = h.averages[name][:, None, :] + (noise[name] / math.sqrt(N)) * unit[name, "baseline"]
-                own = diagnostic_indicators(records, p.z_p, low_shaft_orders=low).residual_variance.mean(axis=-1)  # (R,)
-                past = values_of(records, own[:, None])  # (n_ind, R, K)
-                spread = past.std(axis=-1, ddof=1)
-                history[name] = (past.mean(axis=-1), np.where(spread > 0.0, spread, np.inf), own)
-                reference[name] = own
-            else:
-                # NA4's reference: the mean residual variance of the healthy averages
-                reference[name] = float(np.mean(diagnostic_indicators(x, p.z_p, low_shaft_orders=low).residual_variance))
-            healthy[i, k] = judged(values_of(x, reference[name]), name)
-            if v is not None:
-                checks[i, k] = judged(values_of(noisy(v.averages[name], name, "validation", noise[name]),
-                                                reference[name]), name)
+        healthy_mesh = cracked_mesh(q, 0.0, tooth=tooth).mesh
+        solved: dict[str, object] = {}
+
+        def response(kind: str) -> object:
+            if kind not in solved:
+                errors = {"fleet": errors_h, "validation": errors_v, "same-gear": errors_c}[kind]
+                solved[kind] = error_steady_state(healthy_mesh, errors, **solve)
+            return solved[kind]
+
+        for e in evaluations:
+            own = e.settings.baseline == "same-gear"
+            h = response("same-gear" if own else "fleet")
+            v = (h if own else response("validation")) if validation else None
+            e.start(i, q, h, v, unit)
         for j, depth in enumerate(d):
             c = error_steady_state(cracked_mesh(q, float(depth), tooth=tooth).mesh, errors_c, **solve)
-            for k, name in enumerate(sigs):
-                if name in reference:
-                    cracked[i, k, :, j] = judged(values_of(noisy(c.averages[name], name, "cracked", noise[name]),
-                                                           reference[name]), name)
-    thresholds = np.quantile(healthy, 1.0 - s.false_alarm, axis=-1)
-    noise_rms = {name: float(sigma[0, k]) for k, name in enumerate(sigs)}
-    return DetectionStudy(p, s, d, mus, sigs, inds, noise_rms, healthy, cracked, thresholds,
-                          ToothProperties() if tooth is None else tooth, checks, sigma)
+            for e in evaluations:
+                e.add_cracked(i, j, c, unit)
+    return tuple(e.study(p, d, mus) for e in evaluations)
+
+
+class _Evaluation:
+    """What one settings makes of a study's responses: its noise, references, baselines and values."""
+
+    def __init__(self, p: GearParameters, settings: DetectionSettings, sigs: tuple[str, ...],
+                 inds: tuple[str, ...], n_depths: int, n_mu: int, validation: bool,
+                 tooth: ToothProperties | None) -> None:
+        self.p, self.settings, self.sigs, self.inds, self.tooth = p, settings, sigs, inds, tooth
+        R = settings.n_realisations
+        self.healthy = np.empty((n_mu, len(sigs), len(inds), R))
+        self.cracked = np.empty((n_mu, len(sigs), len(inds), n_depths, R))
+        self.checks = np.empty((n_mu, len(sigs), len(inds), R)) if validation else np.empty(0)
+        self.sigma = np.empty((n_mu, len(sigs)))
+        self.fixed = None if settings.noise_model == "per-channel" else noise_levels(p, settings, sigs, tooth)
+        self.history: dict[str, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+        self.reference: dict[str, float | NDArray[np.float64]] = {}
+        self.noise: dict[str, float] = {}
+
+    def _values(self, x: NDArray[np.float64], reference: float | NDArray[np.float64]) -> NDArray[np.float64]:
+        low = self.settings.low_shaft_orders
+        if isinstance(reference, float):  # the fleet's one reference variance
+            v = diagnostic_indicators(x, self.p.z_p, reference_variance=reference, low_shaft_orders=low)
+        else:  # each gear's own (same-gear baseline), broadcast over its records
+            v = diagnostic_indicators(x, self.p.z_p, low_shaft_orders=low)
+            v = replace(v, na4=v.na4 * (v.residual_variance / reference) ** 2)
+        return np.array([v.value(ind) for ind in self.inds])
+
+    def _judged(self, x: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+        """The fleet's values as they are; the same-gear baseline's as departures from each gear's history."""
+        values = self._values(x, self.reference[name])
+        if self.settings.baseline != "same-gear":
+            return values
+        mean, std = self.history[name]
+        return (values - mean) / std
+
+    def _noisy(self, averages: NDArray[np.float64], name: str, role: str,
+               unit: dict[tuple, NDArray[np.float64]]) -> NDArray[np.float64]:
+        return averages + (self.noise[name] / math.sqrt(self.settings.n_revolutions)) * unit[name, role]
+
+    def start(self, i: int, q: GearParameters, h: object, v: object | None,
+              unit: dict[tuple, NDArray[np.float64]]) -> None:
+        """The healthy gears at mu0[i]: noise levels, references, thresholds' values, validation."""
+        s = self.settings
+        self.noise = self.fixed if self.fixed is not None else noise_levels(q, s, self.sigs, self.tooth)
+        self.sigma[i] = [self.noise[name] for name in self.sigs]
+        self.reference, self.history = {}, {}
+        for k, name in enumerate(self.sigs):
+            if self.noise[name] == 0.0 and not np.any(h.averages[name]):
+                # no signal and no noise (X without friction, per-channel model): nothing to detect
+                self.healthy[i, k] = self.cracked[i, k] = np.nan
+                if v is not None:
+                    self.checks[i, k] = np.nan
+                continue
+            x = self._noisy(h.averages[name], name, "healthy", unit)
+            if s.baseline == "same-gear":
+                records = h.averages[name][:, None, :] + (self.noise[name] / math.sqrt(s.n_revolutions)) \
+                    * unit[name, "baseline", s.baseline_records]
+                own = diagnostic_indicators(records, self.p.z_p, low_shaft_orders=s.low_shaft_orders
+                                            ).residual_variance.mean(axis=-1)  # (R,)
+                past = self._values(records, own[:, None])  # (n_ind, R, K)
+                spread = past.std(axis=-1, ddof=1)
+                self.history[name] = (past.mean(axis=-1), np.where(spread > 0.0, spread, np.inf))
+                self.reference[name] = own
+            else:
+                # NA4's reference: the mean residual variance of the healthy averages
+                self.reference[name] = float(np.mean(diagnostic_indicators(
+                    x, self.p.z_p, low_shaft_orders=s.low_shaft_orders).residual_variance))
+            self.healthy[i, k] = self._judged(x, name)
+            if v is not None:
+                self.checks[i, k] = self._judged(self._noisy(v.averages[name], name, "validation", unit), name)
+
+    def add_cracked(self, i: int, j: int, c: object, unit: dict[tuple, NDArray[np.float64]]) -> None:
+        for k, name in enumerate(self.sigs):
+            if name in self.reference:
+                self.cracked[i, k, :, j] = self._judged(self._noisy(c.averages[name], name, "cracked", unit), name)
+
+    def study(self, p: GearParameters, d: NDArray[np.float64], mus: NDArray[np.float64]) -> DetectionStudy:
+        thresholds = np.quantile(self.healthy, 1.0 - self.settings.false_alarm, axis=-1)
+        noise_rms = {name: float(self.sigma[0, k]) for k, name in enumerate(self.sigs)}
+        return DetectionStudy(p, self.settings, d, mus, self.sigs, self.inds, noise_rms, self.healthy,
+                              self.cracked, thresholds, ToothProperties() if self.tooth is None else self.tooth,
+                              self.checks, self.sigma)
