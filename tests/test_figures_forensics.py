@@ -41,6 +41,8 @@ def test_the_stability_figure_draws_the_border_and_the_approach():
     found = next(ln for ln in top.get_lines() if "root-found" in ln.get_label())
     np.testing.assert_allclose(found.get_xdata(), s.border_scale[np.isfinite(s.border_scale)])
     np.testing.assert_allclose(found.get_xdata() * found.get_ydata(), b.product, rtol=1e-4)
+    star = next(ln for ln in top.get_lines() if "operating point" in ln.get_label())
+    assert (star.get_xdata()[0], star.get_ydata()[0]) == (P.friction_arm_scale, P.mu0)
     approach = bottom.get_lines()[0]
     np.testing.assert_allclose(approach.get_xdata(), b.products / b.product)
     np.testing.assert_allclose(approach.get_ydata(), b.peak_ratio)

@@ -232,6 +232,15 @@ def test_stability_chart_with_tongue():
     np.testing.assert_allclose(np.asarray(mesh.get_array()).reshape(2, 4), expected, rtol=1e-9)
     assert mesh.norm.vcenter == 1.0  # white at the stability boundary
     assert vlines(fig.axes[0], color=COLORS["mode"]) == [4550.0]  # the line outside the range is left out
+    # the map's own point (1485 rpm) is off this chart: no star
+    assert not [ln for ln in fig.axes[0].get_lines() if ln.get_label() == "operating point"]
+
+
+def test_stability_chart_marks_the_operating_point():
+    p = DEFAULT.replace(mu0=0.15)
+    smap = StabilityMap(p, np.array([1000.0, 2000.0]), "mu0", np.array([0.1, 0.2]), np.full((2, 2), 0.8))
+    (star,) = [ln for ln in stability_chart_figure(smap).axes[0].get_lines() if ln.get_label() == "operating point"]
+    assert (star.get_xdata()[0], star.get_ydata()[0]) == (p.n_p_rpm, 0.15)
 
 
 def test_stability_chart_all_stable_and_single_row():

@@ -70,6 +70,12 @@ def friction_stability_figure(stability: FrictionStability, border: StabilityBor
     s = np.geomspace(stability.arm_scale.min(), s_max, 200)
     top.plot(s, border.product / s, color=OKABE_ITO["black"], lw=1.2, ls="--",
              label=rf"$\mu_0 \times$ scale = {border.product:.2f}")
+    # where the book's pair sits on the map: its mu0 with the arms as derived (scale as set)
+    here = (stability.params.friction_arm_scale, stability.params.mu0)
+    if stability.arm_scale.min() <= here[0] <= s_max and stability.mu0.min() <= here[1] <= stability.mu0.max():
+        top.plot(*here, ls="none", marker="*", ms=13, color=OKABE_ITO["black"], markerfacecolor="white",
+                 markeredgewidth=1.4, zorder=5,
+                 label=rf"operating point ($\mu_0$ = {here[1]:g}, scale {here[0]:g})")
     top.set_xlim(stability.arm_scale.min(), s_max)
     top.set_ylim(stability.mu0.min(), stability.mu0.max())
     log_axis(top, "x")

@@ -270,7 +270,8 @@ def stability_chart_figure(
     The colour scale is centred on 1 (blue: stable, red: parametrically unstable; a diverging scale
     also readable in greyscale, light at the boundary), its bar above the chart. ``speed_lines``:
     {label: speed (rpm)} drawn as dashed vertical lines (e.g. the parametric resonance speeds
-    GMF = 2 f_n / j). The legend is under the chart.
+    GMF = 2 f_n / j). The legend is under the chart. The map's own operating point (its parameters'
+    speed and value of the second parameter) is marked with a star where it lies on the chart.
     """
     rho = np.asarray(smap.spectral_radius, dtype=float)
     if rho.shape != (smap.values.size, smap.speeds_rpm.size) or rho.size == 0:
@@ -297,6 +298,11 @@ def stability_chart_figure(
             if s_lo <= v <= s_hi:
                 ax.axvline(v, color=COLORS["mode"], ls="--", lw=1.2)
                 ax.plot([], [], color=COLORS["mode"], ls="--", lw=1.2, label=label)  # in the legend
+    here = (smap.params.n_p_rpm, getattr(smap.params, smap.name))
+    if (smap.speeds_rpm.min() <= here[0] <= smap.speeds_rpm.max()
+            and smap.values.min() <= here[1] <= smap.values.max()):
+        ax.plot(*here, ls="none", marker="*", ms=13, color=OKABE_ITO["black"], markerfacecolor="white",
+                markeredgewidth=1.4, zorder=5, label="operating point")
     ax.set_xlabel(RPM_LABEL)
     # The symbol on a line of its own: the whole label is longer than the chart is high.
     ax.set_ylabel((value_label or PARAMETER_LABELS.get(smap.name, smap.name)).replace(" $", "\n$", 1))
