@@ -74,7 +74,7 @@ def friction_stability_figure(stability: FrictionStability, border: StabilityBor
     here = (stability.params.friction_arm_scale, stability.params.mu0)
     if stability.arm_scale.min() <= here[0] <= s_max and stability.mu0.min() <= here[1] <= stability.mu0.max():
         top.plot(*here, ls="none", marker="*", ms=13, color=OKABE_ITO["black"], markerfacecolor="white",
-                 markeredgewidth=1.4, zorder=5,
+                 markeredgewidth=1.4, zorder=5, clip_on=False,
                  label=rf"operating point ($\mu_0$ = {here[1]:g}, scale {here[0]:g})")
     top.set_xlim(stability.arm_scale.min(), s_max)
     top.set_ylim(stability.mu0.min(), stability.mu0.max())
@@ -82,7 +82,7 @@ def friction_stability_figure(stability: FrictionStability, border: StabilityBor
     top.set_xlabel("friction arm scale (× the arms)")
     top.set_ylabel(r"$\mu_0$")
     top.text(0.97, 0.92, "unstable", transform=top.transAxes, ha="right", va="top")
-    top.text(0.03, 0.08, "stable", transform=top.transAxes, ha="left", va="bottom")
+    top.text(0.3, 0.3, "stable", transform=top.transAxes, ha="left", va="bottom")  # clear of the star
     x = border.products / border.product
     bottom.plot(x, border.peak_ratio, color=COLORS["with"], lw=1.8, marker="o", label="Y peak")
     if border.gmf_ratio is not None:

@@ -302,7 +302,7 @@ def stability_chart_figure(
     if (smap.speeds_rpm.min() <= here[0] <= smap.speeds_rpm.max()
             and smap.values.min() <= here[1] <= smap.values.max()):
         ax.plot(*here, ls="none", marker="*", ms=13, color=OKABE_ITO["black"], markerfacecolor="white",
-                markeredgewidth=1.4, zorder=5, label="operating point")
+                markeredgewidth=1.4, zorder=5, clip_on=False, label="operating point")
     ax.set_xlabel(RPM_LABEL)
     # The symbol on a line of its own: the whole label is longer than the chart is high.
     ax.set_ylabel((value_label or PARAMETER_LABELS.get(smap.name, smap.name)).replace(" $", "\n$", 1))
