@@ -17,7 +17,8 @@ STAMP := $(VENV)/.installed
 HTML := _build/html
 
 .PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
-        placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student
+        placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student \
+        pdf test-pdf
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -112,7 +113,7 @@ test-notebooks: $(STAMP)
 	    --nbval-sanitize-with tests/book/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
-test-book: build-book lite test-browser test-layout test-live test-student
+test-book: build-book lite test-browser test-layout test-live test-student test-pdf
 
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium
@@ -133,6 +134,18 @@ test-layout: $(STAMP) chromium
 # The student edition built from the same sources has no solution anywhere, the default build all of them.
 test-student: book-student
 	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_student_edition.py
+
+# The print edition for handouts: the student edition's pages (no solutions, no live links) printed
+# on A4 by headless Chromium with book/_static/print.css, one PDF a chapter and book.pdf, in
+# $(PDF_DIR) (scripts/print_edition.py; a page whose text runs past the column fails it).
+PDF_DIR := _build/pdf
+pdf: book-student chromium
+	$(PY) scripts/print_edition.py --html $(STUDENT)/html --out $(PDF_DIR)
+	@echo "Print edition: file://$(CURDIR)/$(PDF_DIR)/book.pdf"
+
+# Every chapter's PDF against its page: pages, figures, no text off the page, no solution.
+test-pdf: pdf
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_print_edition.py
 
 chromium:
 	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)

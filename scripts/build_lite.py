@@ -274,6 +274,8 @@ def write_lite_dir(lite: Path, contents: Path, views: list[Path]) -> None:
             # A fixed name, so that the book's pages (same origin) can find a reader's saved copy
             # of a chapter and delete it to start over (book/_ext/live_links.py).
             "contentsStorageName": CONTENTS_STORAGE_NAME,
+            # the app object on window, for the run queue (scripts/lite/run_when_ready.js)
+            "exposeAppInBrowser": "true",
             "litePluginSettings": {"@jupyterlite/pyodide-kernel-extension:kernel": {
                 "pyodideUrl": "./static/pyodide/pyodide.js", "disablePyPIFallback": True}},
         },
@@ -281,6 +283,24 @@ def write_lite_dir(lite: Path, contents: Path, views: list[Path]) -> None:
     (lite / "jupyter-lite.json").write_text(json.dumps(settings, indent=2) + "\n")
     # no news check; the arrow keys reach a focused slider (scripts/jupyter_settings.py)
     (lite / "overrides.json").write_text(json.dumps(overrides(save_widget_state=False), indent=2) + "\n")
+
+
+#: The run queue: a Run All asked for while the kernel starts waits for it (the file says how).
+RUN_QUEUE_JS = ROOT / "scripts" / "lite" / "run_when_ready.js"
+#: The app pages of the site that open a chapter.
+NOTEBOOK_APPS = ("lab", "notebooks")
+
+
+def install_run_queue(site: Path) -> None:
+    """Put :data:`RUN_QUEUE_JS` into the site and load it in every app page that opens a chapter."""
+    shutil.copyfile(RUN_QUEUE_JS, site / RUN_QUEUE_JS.name)
+    tag = f'<script src="../{RUN_QUEUE_JS.name}"></script>'
+    for app in NOTEBOOK_APPS:
+        page = site / app / "index.html"
+        text = page.read_text()
+        if "</head>" not in text:
+            raise LiteBuildError(f"{page}: no </head> to load {RUN_QUEUE_JS.name} from")
+        page.write_text(text.replace("</head>", f"  {tag}\n  </head>", 1))
 
 
 def check_site(site: Path) -> dict:
@@ -327,6 +347,7 @@ def main(argv: list[str] | None = None) -> int:
             shutil.rmtree(args.site)
         run([PYTHON.parent / "jupyter", "lite", "build", "--lite-dir", lite, "--contents", Path(tmp) / "contents",
              "--output-dir", args.site], cwd=lite, stdout=subprocess.DEVNULL)
+    install_run_queue(args.site)
     sizes = check_site(args.site)
     log(f"live site: {args.site} ({sizes['site'] / 1e6:.0f} MB, {sizes['packages']} packages, "
         f"{len(views)} chapters) in {time.perf_counter() - t0:.0f} s")

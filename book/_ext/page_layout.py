@@ -125,4 +125,5 @@ def setup(app: Any) -> dict[str, Any]:
     app.connect("html-page-context", table_labels)
     app.connect("html-page-context", drop_thebe, priority=900)  # after sphinx-thebe has added them
     app.add_css_file("book.css")
+    app.add_css_file("print.css", media="print")  # the print edition (scripts/print_edition.py)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -141,22 +141,49 @@ def widget_img_src(page):
       return img ? img.src : null; }""")
 
 
-def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="notebooks"):
+def click_run_all(page):
+    """Run ▸ Run All Cells, clicked in the menu bar as a reader does."""
+    page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click(timeout=10_000)
+    page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click(timeout=10_000)
+
+
+def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="notebooks", early=True):
     """Open chapter `name` live (the notebooks app the book links to), run all cells, wait for the
-    kernel; with `slider` (a slider's label) also drag it. Returns what was measured."""
+    kernel; with `slider` (a slider's label) also drag it. Returns what was measured.
+
+    ``early``: Run All is clicked in the menu the moment the notebook shows its cells, as a reader who
+    follows the chapter's advice does, usually while the kernel is still starting (the state it was
+    clicked in is ``kernel_when_clicked``; ``queued`` counts the runs the page held back for the
+    kernel and ``notice`` is what it said). Otherwise it is run once the kernel is idle."""
     res = {"notebook": name}
     CURRENT["run"] = name
     t0 = time.perf_counter()
     COUNTER.reset()
     page.goto(f"{base}/lite/{app}/index.html?path={name}")
-    st = wait_state(page, lambda s: s.get("ready") and s.get("kernel") in ("idle",), 180, "kernel ready")
+    if early:
+        st = wait_state(page, lambda s: s.get("ready") and len(s.get("cells") or []) > 0, 180, "notebook shown")
+        page.wait_for_function("() => window.gearlibRunWhenReady === true", timeout=30_000)
+        res["kernel_when_clicked"] = st["kernel"]
+        res["t_clicked_s"] = round(time.perf_counter() - t0, 2)
+        click_run_all(page)
+        notice = None
+        for _ in range(40):  # the notice, if any, within 2 s
+            notice = page.evaluate("() => [...document.querySelectorAll('.Toastify__toast')]"
+                                   ".map(e => e.textContent).join(' | ') || null")
+            if notice:
+                break
+            time.sleep(0.05)
+        res["notice"] = notice
+        res["queued"] = page.evaluate("() => window.gearlibQueuedRuns || 0")
+    st = wait_state(page, lambda s: s.get("ready") and s.get("kernel") in ("idle", "busy"), 180, "kernel ready")
     res["t_kernel_idle_s"] = round(time.perf_counter() - t0, 2)
     res["kernel"] = [st["kernelName"], st["kernelDisplay"]]
     # a "Select Kernel" dialog would block: report it
     dialogs = page.evaluate("() => [...document.querySelectorAll('.jp-Dialog-header')].map(e => e.textContent)")
     if dialogs:
         res["dialogs"] = dialogs
-    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    if not early:
+        page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
     if slider:
         # first figure drawn by the widget (Python ran behind it)
         n = 0

@@ -57,8 +57,10 @@ def browser_page():
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter):
     slider = live.SLIDERS.get(chapter)
-    result = live.run_notebook(browser_page, site, chapter, timeout_s=600, slider=slider)
+    result = live.run_notebook(browser_page, site, chapter, timeout_s=600, slider=slider, early=True)
+    # Run All was clicked the moment the notebook appeared: it must not be lost
     assert result["errors"] == [] and result["never_ran"] == [], result
+    _held_back_while_starting(result)
     if slider:
         assert result["slider"]["changed"], result["slider"]
         assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
@@ -66,6 +68,25 @@ def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter)
     # Only the chapter that derives loads SymPy: gearlib runs on its generated numeric model.
     loaded_sympy = [f for f in result["files"] if Path(f).name.startswith(("sympy-", "mpmath-"))]
     assert bool(loaded_sympy) == (chapter in DERIVING_CHAPTERS), (chapter, loaded_sympy)
+
+
+def _held_back_while_starting(result):
+    """A Run All clicked before the kernel was ready was held back and the page said why."""
+    if result["kernel_when_clicked"] in ("idle", "busy"):
+        assert result["queued"] == 0, result
+    else:
+        assert result["queued"] >= 1, result
+        assert result["notice"] and "still starting" in result["notice"], result
+
+
+@pytest.mark.parametrize("attempt", [1, 2, 3])
+def test_run_all_clicked_at_once_is_never_lost(site, browser_page, attempt):
+    """The chapter where an early Run All was lost most often, opened again and again: every time,
+    Run All is clicked while the kernel starts, and every cell runs."""
+    result = live.run_notebook(browser_page, site, "mesh_stiffness.ipynb", timeout_s=300, early=True)
+    assert result["kernel_when_clicked"] not in ("idle", "busy"), result  # the race was really run
+    assert result["errors"] == [] and result["never_ran"] == [], result
+    _held_back_while_starting(result)
 
 
 def test_every_chapter_with_a_widget_has_a_slider_to_drag():
