@@ -18,7 +18,7 @@ HTML := _build/html
 
 .PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
         placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student \
-        pdf test-pdf
+        pdf test-pdf test-static
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -79,12 +79,17 @@ book-student: $(STAMP) vendor
 	$(PY) scripts/student_edition.py --out $(STUDENT)
 	@echo "Student edition built: file://$(CURDIR)/$(STUDENT)/html/index.html"
 
-test: $(STAMP) test-unit test-oldest test-notebooks test-book
+# Every test, two at a time (the project's machine has two cores): the three independent suites side
+# by side, then the book, its live check beside the checks of its static pages (test-book).
+# --output-sync keeps each suite's report in one piece.
+test: $(STAMP)
+	$(MAKE) -j2 --output-sync=target test-notebooks test-unit test-oldest
+	$(MAKE) test-book
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
-	    --ignore=tests/book/test_precomputed_data.py
+	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
 
 # The oldest stack pyproject.toml's lower bounds admit (requirements/oldest.txt): Python 3.12 with the
 # numerics of the in-browser Pyodide 0.27 stack (numpy 2.0.2, scipy 1.14.1, matplotlib 3.8.4,
@@ -103,7 +108,7 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 test-oldest: $(OLDEST_STAMP)
 	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
-	    --ignore=tests/book/test_precomputed_data.py
+	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
@@ -113,7 +118,11 @@ test-notebooks: $(STAMP)
 	    --nbval-sanitize-with tests/book/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
-test-book: build-book lite test-browser test-layout test-live test-student test-pdf
+test-book: build-book lite
+	$(MAKE) -j2 --output-sync=target test-live test-static
+
+# The checks of the built pages (not live), one after another beside test-live.
+test-static: test-browser test-layout test-student test-pdf
 
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium

@@ -324,3 +324,25 @@ def test_the_removed_low_orders_reach_the_indicators():
     assert a.healthy[0, 0, 0, 0] == pytest.approx(float(fm4), rel=1e-9)
     with pytest.raises(ValueError, match="low_shaft_orders=11 is invalid"):
         gl.DetectionSettings(low_shaft_orders=11)
+
+
+def test_the_real_gear_spectrum_is_in_db_against_each_signals_mesh_line():
+    from matplotlib.collections import LineCollection
+
+    from gearlib.figures.detection import SPECTRUM_FLOOR_DB, real_gear_spectrum_figure
+
+    z, n = 58, 58 * 16
+    t = np.arange(n) / n
+    mesh = 3.0 * np.cos(2 * np.pi * z * t)
+    signals = [mesh + 0.03 * np.cos(2 * np.pi * (z + 1) * t),  # a sideband 40 dB down
+               2.0 * mesh + 0.2 * np.cos(2 * np.pi * (z - 2) * t),  # 2 x 3 = 6 against 0.2: -29.5 dB
+               mesh]  # nothing but the mesh line: every other line at the floor
+    fig = real_gear_spectrum_figure(*signals, z, 24.75, width=3)
+    bars = [c for c in fig.axes[0].collections if isinstance(c, LineCollection)]
+    tops = [{round(seg[0][0] - shift): seg[1][1] for seg in c.get_segments()}
+            for c, shift in zip(bars, (-0.25, 0.0, 0.25))]
+    assert tops[0][z] == pytest.approx(0.0, abs=1e-9) and tops[0][z + 1] == pytest.approx(-40.0, abs=1e-6)
+    assert tops[1][z - 2] == pytest.approx(20 * np.log10(0.2 / 6.0), abs=1e-6)
+    assert tops[2][z] == pytest.approx(0.0, abs=1e-9)
+    assert tops[2][z + 3] == SPECTRUM_FLOOR_DB
+    assert "dB" in fig.axes[0].get_ylabel()

@@ -49,24 +49,31 @@ def real_gear_spectrum_figure(perfect: NDArray[np.float64], healthy: NDArray[np.
                               cracked: NDArray[np.float64], n_teeth: int, shaft_hz: float,
                               width: int = 12) -> Figure:
     """Shaft-order amplitudes within ``width`` orders of the first mesh harmonic, of three averages over
-    one revolution (m/s^2): the perfect gear with the crack, a healthy gear as made, and the same gear
-    with the crack. The axis is logarithmic; the top axis gives the frequency in Hz."""
+    one revolution: the perfect gear with the crack, a healthy gear as made, and the same gear with the
+    crack, each in dB against its own mesh line (order ``n_teeth``: 0 dB), as the text compares them;
+    lines below :data:`SPECTRUM_FLOOR_DB` are drawn at it. The top axis gives the frequency in Hz."""
     orders = np.arange(n_teeth - width, n_teeth + width + 1)
     fig, axes = new_figure(1, 1, figsize=(FIGURE_WIDTH_IN, 3.9), squeeze=False)
     ax = axes[0, 0]
     for x, color, shift, label in ((perfect, COLORS["paper"], -0.25, "cracked, perfect"),
                                    (healthy, COLORS["without"], 0.0, "healthy, as made"),
                                    (cracked, COLORS["with"], 0.25, "cracked, as made")):
-        amp = order_amplitudes(x)[orders]
-        ax.vlines(orders + shift, 1e-3, np.maximum(amp, 1e-3), color=color, lw=1.8, label=label)
-    ax.set_yscale("log")
-    ax.set_ylim(1e-3, None)
+        amp = order_amplitudes(x)
+        with np.errstate(divide="ignore"):  # a line of exactly 0 is -inf dB, drawn at the floor
+            db = 20.0 * np.log10(amp[orders] / amp[n_teeth])
+        ax.vlines(orders + shift, SPECTRUM_FLOOR_DB, np.maximum(db, SPECTRUM_FLOOR_DB), color=color, lw=1.8,
+                  label=label)
+    ax.set_ylim(SPECTRUM_FLOOR_DB, 5.0)
     ax.set_xlabel("shaft order")
-    ax.set_ylabel("amplitude (m/s$^2$)")
+    ax.set_ylabel("amplitude re the\nmesh line (dB)")
     top = ax.secondary_xaxis("top", functions=(lambda o: o * shaft_hz, lambda f: f / shaft_hz))
     top.set_xlabel("frequency (Hz)")
     legend_off_data(ax, where="lower", ncols=1)
     return fig
+
+
+#: Lowest level of :func:`real_gear_spectrum_figure`, dB against the mesh line.
+SPECTRUM_FLOOR_DB = -100.0
 
 
 @styled

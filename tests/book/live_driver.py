@@ -164,6 +164,16 @@ def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="note
         st = wait_state(page, lambda s: s.get("ready") and len(s.get("cells") or []) > 0, 180, "notebook shown")
         page.wait_for_function("() => window.gearlibRunWhenReady === true", timeout=30_000)
         res["kernel_when_clicked"] = st["kernel"]
+        # what the reader sees before anything ran: the figures the view carries as attachments
+        res["figures_at_open"] = page.evaluate("""() => {
+          const m = window.jupyterapp.shell.currentWidget.content.model;
+          let n = 0;
+          for (let i = 0; i < m.cells.length; i++) {
+            const c = m.cells.get(i);
+            const att = c.type === 'markdown' && c.attachments ? c.attachments.toJSON() : {};
+            n += Object.values(att).filter(a => a && (a['image/png'] || a['image/svg+xml'])).length;
+          }
+          return n; }""")
         res["t_clicked_s"] = round(time.perf_counter() - t0, 2)
         click_run_all(page)
         notice = None

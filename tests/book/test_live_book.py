@@ -61,6 +61,9 @@ def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter)
     # Run All was clicked the moment the notebook appeared: it must not be lost
     assert result["errors"] == [] and result["never_ran"] == [], result
     _held_back_while_starting(result)
+    # and before any cell ran, the chapter already showed every figure of the book's page
+    source = (ROOT / "book" / chapter).read_text()
+    assert result["figures_at_open"] == source.count("{glue:figure}"), result
     if slider:
         assert result["slider"]["changed"], result["slider"]
         assert result["slider"]["readout"][0] != result["slider"]["readout"][1]
