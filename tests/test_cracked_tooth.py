@@ -109,3 +109,30 @@ def test_indicators_over_depth():
     assert one.sideband_index == pytest.approx(sbi[1, -1], rel=1e-9)
     with pytest.raises(ValueError, match="mu0"):
         crack_depth_sweep(P, [0.0], mu0=[-0.1])
+
+
+def test_the_signal_figure_zooms_on_the_burst_and_shades_the_cracked_periods():
+    import gearlib as gl
+    from gearlib.figures.cracked_tooth import revolution_signal_figure
+
+    p = gl.GearParameters()
+    ss_h = gl.revolution_steady_state(gl.cracked_mesh(p, 0.0).mesh, samples_per_period=16)
+    ss_c = gl.revolution_steady_state(gl.cracked_mesh(p, 1.0e-3).mesh, samples_per_period=16)
+    fig = revolution_signal_figure(ss_h, ss_c, window=4.0)
+    top, middle, bottom = fig.axes[:3]
+    assert top.get_xlim() == middle.get_xlim() == (0.0, 4.0)
+    t, a = ss_c.revolution_series("y_p")
+    x = t / ss_c.time_base.mesh_period
+    cracked_line = next(ln for ln in top.get_lines() if ln.get_label() == "cracked")
+    np.testing.assert_array_equal(cracked_line.get_ydata(), a[x <= 4.0])
+    # the two periods in which the cracked tooth carries load, in both panels
+    for ax in (top, middle, bottom):
+        spans = sorted(round(pt.get_x()) for pt in ax.patches)
+        assert spans == [0, 1]
+    difference = a - ss_h.revolution_series("y_p")[1]
+    np.testing.assert_allclose(bottom.get_lines()[0].get_ydata(), difference, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(middle.get_lines()[0].get_ydata(), difference[x <= 4.0], rtol=0, atol=1e-12)
+    # the burst: the difference is largest while the cracked tooth meshes and rings down after
+    assert np.abs(difference[x < 2]).max() > 10 * np.abs(difference[(x > 20) & (x < 57)]).max()
+    with pytest.raises(ValueError, match="window"):
+        revolution_signal_figure(ss_h, ss_c, window=0.0)

@@ -90,17 +90,41 @@ def cracked_mesh_stiffness_figure(healthy: CrackedMesh, cracked: CrackedMesh, n_
 
 
 @styled
-def revolution_signal_figure(healthy: RevolutionSteadyState, cracked: RevolutionSteadyState, dof: str = "y_p") -> Figure:
-    """A DOF's steady acceleration over one pinion revolution, healthy and cracked, and their difference."""
+def revolution_signal_figure(healthy: RevolutionSteadyState, cracked: RevolutionSteadyState, dof: str = "y_p",
+                             window: float = 6.0) -> Figure:
+    """Where the crack shows in a DOF's steady acceleration. Top: healthy and cracked over the first
+    ``window`` mesh periods of the revolution (over a whole revolution the 58 periods' lines merge
+    into a band); middle: their difference over the same periods, the burst; bottom: the difference
+    over the whole revolution, the burst ringing down once a revolution, the window marked. Shaded:
+    the mesh periods the crack changes (those of the cracked mesh whose class is not the one most of
+    its periods share)."""
+    if not 0.0 < window <= healthy.params.z_p:
+        raise ValueError(f"window={window!r} is invalid: mesh periods in (0, {healthy.params.z_p}]")
     t0, a0 = healthy.revolution_series(dof)
     t1, a1 = cracked.revolution_series(dof)
     T = healthy.time_base.mesh_period
-    fig, (top, bottom) = new_figure(2, 1, figsize=(FIGURE_WIDTH_IN, 5.6), sharex=True)
-    top.plot(t0 / T, a0, color=COLORS["without"], lw=1.0, label="healthy")
-    top.plot(t1 / T, a1, color=COLORS["with"], lw=0.9, ls=CASE_STYLES["with"], label="cracked")
+    x0, x1 = t0 / T, t1 / T
+    fig, (top, middle, bottom) = new_figure(3, 1, figsize=(FIGURE_WIDTH_IN, 7.6))
+    kinds = list(cracked.mesh.period_class)
+    usual = max(set(kinds), key=kinds.count)  # the healthy periods' class: most periods are healthy
+    changed = [j for j, k in enumerate(kinds) if k != usual]
+    for ax in (top, middle, bottom):
+        for j in changed:
+            ax.axvspan(j, j + 1, color=COLORS["paper"], alpha=0.18, lw=0)
+    near = x1 <= window
+    top.plot(x0[x0 <= window], a0[x0 <= window], color=COLORS["without"], lw=1.4, label="healthy")
+    top.plot(x1[near], a1[near], color=COLORS["with"], lw=1.2, ls=CASE_STYLES["with"], label="cracked")
     top.set_ylabel(_acc_label(dof))
     legend_off_data(top, where="upper", ncols=2)
-    bottom.plot(t1 / T, a1 - a0, color="black", lw=1.0)
+    difference = a1 - a0
+    middle.plot(x1[near], difference[near], color="black", lw=1.2)
+    for ax in (top, middle):
+        ax.set_xlim(0.0, window)
+        ax.set_xlabel(LABELS["t_T"])
+    middle.set_ylabel("cracked $-$ healthy\n(m/s$^2$)")
+    bottom.plot(x1, difference, color="black", lw=1.0)
+    bottom.axvline(window, color=COLORS["paper"], ls=":", lw=1.2)
+    bottom.set_xlim(0.0, x1[-1])
     bottom.set_ylabel("cracked $-$ healthy\n(m/s$^2$)")
     bottom.set_xlabel(LABELS["t_T"])
     return fig
