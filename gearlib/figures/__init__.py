@@ -23,7 +23,7 @@ EXPORTS: dict[str, tuple[str, ...]] = {
     "cracked_tooth": ("pair_stiffness_figure", "cracked_mesh_stiffness_figure", "revolution_signal_figure", "sideband_figure", "crack_indicator_figure", "crack_difference_figure"),
     "detection": ("real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
                   "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView",
-                  "pod_curve_figure", "pod_table", "a9095_table", "indicator_spread_figure", "sensitivity_table"),
+                  "pod_curve_figure", "pod_table", "a9095_table", "indicator_spread_figure", "sensitivity_table", "SPECTRUM_FLOOR_DB"),
     "forensics": ("friction_bound_figure", "friction_stability_figure", "reconstruction_table", "fingerprint_table",
                   "fingerprint_figure",
                   "reconstruction_scorecard_table"),

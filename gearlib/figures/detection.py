@@ -25,7 +25,7 @@ from ._tables import text_cell
 
 __all__ = ["real_gear_spectrum_figure", "processing_figure", "detection_probability_figure",
            "smallest_detectable_figure", "INDICATOR_TITLES", "detection_table", "IndicatorSpreadView", "pod_curve_figure", "pod_table",
-           "a9095_table", "indicator_spread_figure", "sensitivity_table"]
+           "a9095_table", "indicator_spread_figure", "sensitivity_table", "SPECTRUM_FLOOR_DB"]
 
 #: Short names of the signals, for table columns.
 SIGNAL_SHORT = {"y_p": "Y", "x_p": "X", "y_g": "gear Y", "x_g": "gear X", "transmission_error": "TE"}
@@ -42,6 +42,10 @@ SIGNAL_STYLES = {
     "x_g": (OKABE_ITO["reddish_purple"], ":", "v"),
     "transmission_error": (OKABE_ITO["black"], (0, (5, 1)), "D"),
 }
+
+
+#: Lowest level of :func:`real_gear_spectrum_figure`, dB against the mesh line.
+SPECTRUM_FLOOR_DB = -100.0
 
 
 @styled
@@ -70,10 +74,6 @@ def real_gear_spectrum_figure(perfect: NDArray[np.float64], healthy: NDArray[np.
     top.set_xlabel("frequency (Hz)")
     legend_off_data(ax, where="lower", ncols=1)
     return fig
-
-
-#: Lowest level of :func:`real_gear_spectrum_figure`, dB against the mesh line.
-SPECTRUM_FLOOR_DB = -100.0
 
 
 @styled
