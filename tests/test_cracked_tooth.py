@@ -127,7 +127,9 @@ def test_the_signal_figure_zooms_on_the_burst_and_shades_the_cracked_periods():
     np.testing.assert_array_equal(cracked_line.get_ydata(), a[x <= 4.0])
     # the two periods in which the cracked tooth carries load, in both panels
     for ax in (top, middle, bottom):
-        spans = sorted(round(pt.get_x()) for pt in ax.patches)
+        # the span's left edge in data x (a Rectangle or, in older Matplotlib, a Polygon)
+        spans = sorted(round(pt.get_patch_transform().transform(pt.get_path().vertices)[:, 0].min())
+                       for pt in ax.patches)
         assert spans == [0, 1]
     difference = a - ss_h.revolution_series("y_p")[1]
     np.testing.assert_allclose(bottom.get_lines()[0].get_ydata(), difference, rtol=0, atol=1e-12)
