@@ -21,7 +21,8 @@
   }
 
   async function kernelReady(panel) {
-    // ready: the session exists and its kernel has answered kernel_info
+    // ready: the chapter is loaded, the session exists and its kernel has answered kernel_info
+    if (panel.context) await panel.context.ready;
     const ctx = panel.sessionContext;
     await ctx.ready;
     for (;;) {
@@ -37,7 +38,7 @@
   function isReady(panel) {
     const kernel = kernelOf(panel);
     return Boolean(kernel) && (kernel.status === "idle" || kernel.status === "busy") &&
-      panel.sessionContext.isReady !== false;
+      panel.sessionContext.isReady !== false && (!panel.context || panel.context.isReady);
   }
 
   function install(app) {

@@ -119,7 +119,8 @@ JS_STATE = """() => {
                 stdout: outs.filter(o => o.output_type === 'stream' && o.name === 'stdout').map(o => [].concat(o.text).join('')).join(''),
                 first: c.sharedModel.getSource().split('\\n')[0].slice(0, 70)});
   }
-  return {ready: true, kernel: kernel ? kernel.status : null, kernelName: kernel ? kernel.name : null,
+  return {ready: true, loaded: Boolean(w.context && w.context.isReady),
+          kernel: kernel ? kernel.status : null, kernelName: kernel ? kernel.name : null,
           kernelDisplay: sc.kernelDisplayName, cells};
 }"""
 
@@ -161,7 +162,8 @@ def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="note
     COUNTER.reset()
     page.goto(f"{base}/lite/{app}/index.html?path={name}")
     if early:
-        st = wait_state(page, lambda s: s.get("ready") and len(s.get("cells") or []) > 0, 180, "notebook shown")
+        # shown: the chapter's file is loaded into the notebook (all its cells)
+        st = wait_state(page, lambda s: s.get("ready") and s.get("loaded"), 180, "notebook shown")
         page.wait_for_function("() => window.gearlibRunWhenReady === true", timeout=30_000)
         res["kernel_when_clicked"] = st["kernel"]
         # what the reader sees before anything ran: the figures the view carries as attachments
