@@ -156,3 +156,25 @@ def test_an_average_past_the_hunting_period_is_the_mean_of_the_records():
         # and it is not the average of the first hunting period alone
         first = es.records[name][:, :n_hunt * spr].reshape(2, n_hunt, spr).mean(axis=1)
         assert np.abs(first - mean).max() > 1e-6 * np.abs(mean).max()
+
+
+def test_the_fixed_point_over_the_hunting_period_is_periodic():
+    # Light damping: a march from rest would need more than a hunting period, so the solver takes
+    # the fixed point of the hunting period's map instead (warm_up_revolutions 0). The steady state
+    # it returns must repeat after one hunting period, and every revolution of it must be its own.
+    q = P.replace(zeta_mesh=0.003, zeta_bearing=0.003)
+    err = gl.manufacturing_errors(q, 8, 2, seed=5)
+    n_hunt = gl.hunting_period(q) // q.z_p
+    kw = dict(samples_per_period=8, panels_per_period=4, gauss_points=3, outputs=("y_p", "transmission_error"))
+    es = error_steady_state(q, err, n_revolutions=n_hunt + 2, records=True, **kw)
+    assert es.warm_up_revolutions == 0 and 0.1 < es.spectral_radius < 1.0
+    spr = q.z_p * 8
+    for name in ("y_p", "transmission_error"):
+        rec = es.records[name]
+        scale = np.abs(rec).max()
+        np.testing.assert_allclose(rec[:, n_hunt * spr:], rec[:, :2 * spr], rtol=0, atol=1e-9 * scale)
+        assert np.abs(rec[:, spr:2 * spr] - rec[:, :spr]).max() > 1e-4 * scale  # revolutions differ
+        # the averaging shortcut on the same branch equals the records' mean
+        short = error_steady_state(q, err, n_revolutions=n_hunt + 2, **kw)
+        mean = rec.reshape(2, n_hunt + 2, spr).mean(axis=1)
+        np.testing.assert_allclose(short.averages[name], mean, rtol=0, atol=1e-9 * scale)
