@@ -162,12 +162,12 @@ def test_the_fixed_point_over_the_hunting_period_is_periodic():
     # Light damping: a march from rest would need more than a hunting period, so the solver takes
     # the fixed point of the hunting period's map instead (warm_up_revolutions 0). The steady state
     # it returns must repeat after one hunting period, and every revolution of it must be its own.
-    q = P.replace(zeta_mesh=0.003, zeta_bearing=0.003)
+    q = P.replace(zeta_mesh=0.001, zeta_bearing=0.001)  # rho ~ 0.77: L revolutions > a hunting period
     err = gl.manufacturing_errors(q, 8, 2, seed=5)
     n_hunt = gl.hunting_period(q) // q.z_p
     kw = dict(samples_per_period=8, panels_per_period=4, gauss_points=3, outputs=("y_p", "transmission_error"))
     es = error_steady_state(q, err, n_revolutions=n_hunt + 2, records=True, **kw)
-    assert es.warm_up_revolutions == 0 and 0.1 < es.spectral_radius < 1.0
+    assert es.warm_up_revolutions == 0 and 0.7 < es.spectral_radius < 1.0  # the fixed-point branch
     spr = q.z_p * 8
     for name in ("y_p", "transmission_error"):
         rec = es.records[name]
