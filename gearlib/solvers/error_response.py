@@ -96,8 +96,8 @@ def _revolution_step(Phi: Mapping[int, NDArray[np.float64]], c: Mapping[int, NDA
                      G: Mapping[int, NDArray[np.float64]], classes: NDArray[np.int_]):
     """The map of a whole revolution, w -> Psi w + d + B u, for the period classes of one revolution
     (``classes``, in order) and its error amplitudes u stacked as (z 6, R): Psi the product of the
-    periods' monodromies, and d, B what each period's forcing c_k + G_k u_j becomes at the revolution's
-    end (the later periods' monodromies applied to it)."""
+    periods' monodromies (the revolution's monodromy), and d, B what each period's forcing c_k + G_k u_j
+    becomes at the revolution's end (the later periods' monodromies applied to it). Returns (Psi, step)."""
     n = next(iter(Phi.values())).shape[0]
     A = np.eye(n)
     d = np.zeros(n)
@@ -114,7 +114,7 @@ def _revolution_step(Phi: Mapping[int, NDArray[np.float64]], c: Mapping[int, NDA
         # 2-core machine that cost 20 times the product itself (benchmarks/README.md)
         return np.einsum("ij,jr->ir", Psi, w) + d[:, None] + np.einsum("ij,jr->ir", B, u)
 
-    return step
+    return Psi, step
 
 
 def error_steady_state(
@@ -180,14 +180,12 @@ def error_steady_state(
     c = {k: m.monodromy[:n, n] for k, m in maps.items()}
     G = {k: m.monodromy[:n, n + 1:] for k, m in maps.items()}
 
-    revolution = np.eye(n)
-    for k, count in mesh.runs():
-        revolution = np.linalg.matrix_power(Phi[k], count) @ revolution
+    classes = np.asarray(mesh.period_class)
+    revolution, step = _revolution_step(Phi, c, G, classes[:z])
     rho = float(np.abs(np.linalg.eigvals(revolution)).max())
     if not is_stable(rho):
         raise ParametricInstabilityError(f"parametric instability: largest Floquet multiplier of the revolution "
                                          f"|lambda| = {rho:.6f} >= 1; no stable periodic response for this mesh")
-    classes = np.asarray(mesh.period_class)
     N = int(n_revolutions)
     # The fixed point at t = 0. A transient shrinks by rho per revolution, so a march from rest over
     # the L revolutions before t = 0 (the errors wrap with the hunting period) leaves rho^L of it:
@@ -199,10 +197,10 @@ def error_steady_state(
     # average over one hunting period's: only M revolutions are marched (all N for the records).
     M = N if records else min(N, H // z)
     weights = np.bincount(np.arange(N) % (H // z), minlength=M)[:M] / N
-    periods = np.arange(start, M * z)
+    # the periods marched: the warm-up and the window, or (fixed point) the hunting period and the window
+    periods = np.arange(start, M * z if start < 0 else max(M * z, H))
     u_all = error_amplitudes(p, errors, periods)  # (n_periods, 6, R)
     first = -start
-    step = _revolution_step(Phi, c, G, classes[:z])
 
     def revolution_inputs(r: int) -> NDArray[np.float64]:
         """The error amplitudes of revolution r (0: the one from t = 0) as one (z 6, R) block."""
@@ -211,9 +209,8 @@ def error_steady_state(
 
     w = np.zeros((n, R))
     if start == 0:  # march the hunting period once, then solve for the fixed point
-        hunting_inputs = error_amplitudes(p, errors, np.arange(H))
         for r in range(H // z):
-            w = step(w, hunting_inputs[r * z:(r + 1) * z].reshape(-1, R))
+            w = step(w, revolution_inputs(r))
         w = np.linalg.solve(np.eye(n) - np.linalg.matrix_power(revolution, H // z), w)
     else:
         for r in range(-L, 0):
@@ -222,6 +219,10 @@ def error_steady_state(
     n_pos = sys_.n_positions(reduced=True)
     out_maps = {k: _output_maps(m, n_pos, outs) for k, m in maps.items()}
     spp = s.samples_per_period
+
+    def period_step(k: int, w: NDArray[np.float64], u: NDArray[np.float64]) -> NDArray[np.float64]:
+        return Phi[k] @ w + c[k][:, None] + G[k] @ u
+
     window = slice(first, first + M * z)
     mean_u = np.tensordot(weights, u_all[window].reshape(M, z, -1, R), axes=1)  # (z, 6, R)
     rec = None
@@ -230,8 +231,7 @@ def error_steady_state(
         states = np.empty((M * z, n, R))  # the state at the start of each period of the window
         for j in range(M * z):
             states[j] = w
-            k = kind[first + j]
-            w = Phi[k] @ w + c[k][:, None] + G[k] @ u_all[first + j]
+            w = period_step(kind[first + j], w, u_all[first + j])
         mean_states = np.tensordot(weights, states.reshape(M, z, n, R), axes=1)
         aug = np.concatenate((states, np.ones((M * z, 1, R)), u_all[window]), axis=1)
         rec = _outputs(out_maps, kind[window], aug, len(outs), spp)
@@ -247,8 +247,7 @@ def error_steady_state(
         m = start_mean
         for jj in range(z):
             mean_states[jj] = m
-            k = classes[jj]
-            m = Phi[k] @ m + c[k][:, None] + G[k] @ mean_u[jj]
+            m = period_step(classes[jj], m, mean_u[jj])
     # the augmented state (z, 1, u) of each period, averaged over the revolutions
     mean_w = np.concatenate((mean_states, np.ones((z, 1, R)), mean_u), axis=1)
     avg = _outputs(out_maps, classes, mean_w, len(outs), spp)
