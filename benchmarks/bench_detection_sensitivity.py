@@ -41,10 +41,8 @@ def main() -> None:
     def one_by_one():  # type: ignore[no-untyped-def]
         out = []
         for a in SENSITIVITY_ASSUMPTIONS:
-            q = p.replace(T_p=a.load * p.T_p, T_g=a.load * p.T_g)
-            tooth = None if a.stiffness_model == "book" else gl.ToothProperties.from_model(a.stiffness_model)
-            st = gl.detection_study(q, depths, mus, settings=a.applied(gl.DetectionSettings()),
-                                    signals=("y_p", "x_p"), tooth=tooth)
+            st = gl.detection_study(a.parameters(p), depths, mus, settings=a.applied(gl.DetectionSettings()),
+                                    signals=("y_p", "x_p"), tooth=a.tooth())
             out.append([[st.a90_95(s, i) for i in range(3)] for s in ("y_p", "x_p")])
         return np.array(out)
 

@@ -29,6 +29,8 @@ from typing import Any
 
 import yaml
 
+from student_edition import toc_files  # the pages the student edition builds, root first
+
 ROOT = Path(__file__).resolve().parents[1]
 #: A4 less the @page margins of print.css (13 mm each side), CSS pixels at 96 per inch.
 PRINT_WIDTH_PX = round((210 - 26) / 25.4 * 96)
@@ -64,20 +66,9 @@ _FIGURES = """() => Array.from(document.querySelectorAll('.bd-article img'))
 
 
 def printed_pages(toc_path: Path = ROOT / "_toc.yml") -> list[str]:
-    """The documents of the print edition, in the book's order: every page but the API reference."""
-    toc = yaml.safe_load(toc_path.read_text())
-    pages = [toc["root"]]
-
-    def walk(entries: list[dict[str, Any]] | None) -> None:
-        for entry in entries or []:
-            if "file" in entry:
-                pages.append(entry["file"])
-            walk(entry.get("sections"))
-
-    walk(toc.get("chapters"))
-    for part in toc.get("parts", []):
-        walk(part.get("chapters"))
-    return [p for p in pages if not p.startswith("book/api/")]
+    """The documents of the print edition, in the book's order: every page of the student edition but
+    the API reference."""
+    return [p for p in toc_files(yaml.safe_load(toc_path.read_text())) if not p.startswith("book/api/")]
 
 
 def _chromium() -> str:

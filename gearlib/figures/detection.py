@@ -178,13 +178,17 @@ def pod_table(study: DetectionStudy, signals: Sequence[str] = ("y_p", "x_p"),
     for sig in signals:
         for i in (range(study.mu0.size) if mu_indices is None else mu_indices):
             c = study.pod_curve(sig, None, i)
-            ok = bool(np.isfinite(study.a90_95(sig, i)))
+            a95 = study.a90_95(sig, i)
             rate, (lo, hi) = study.false_alarm_check(sig, None, i)
-            a90 = f"{c.a90 * 1e3:.2f}" if ok else "--"
-            a95 = f"{c.a90_95 * 1e3:.2f}" if ok else "--"
-            rows.append(f"| {text_cell(SIGNAL_LABELS[sig])} | {study.mu0[i]:g} | {a90} | {a95} | "
+            a90 = f"{c.a90 * 1e3:.2f}" if np.isfinite(a95) else "--"
+            rows.append(f"| {text_cell(SIGNAL_LABELS[sig])} | {study.mu0[i]:g} | {a90} | {_a9095_cell(a95)} | "
                         f"{100 * rate:.1f} ({100 * lo:.1f}-{100 * hi:.1f}) |")
     return "\n".join(rows)
+
+
+def _a9095_cell(a: float) -> str:
+    """An a90/95 (m) as a table cell: mm to 2 decimals, "--" where none lies within the depths studied."""
+    return f"{a * 1e3:.2f}" if np.isfinite(a) else "--"
 
 
 def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = ("y_p", "x_p"),
@@ -203,8 +207,7 @@ def a9095_table(studies: Mapping[str, DetectionStudy], signals: Sequence[str] = 
         cells = []
         for sg in signals:
             for i in (int(a[0]) for a in at):
-                a = st.a90_95(sg, i)
-                cells.append(f"{a * 1e3:.2f}" if np.isfinite(a) else "--")
+                cells.append(_a9095_cell(st.a90_95(sg, i)))
         rows.append(f"| {text_cell(label)} | " + " | ".join(cells) + " |")
     return "\n".join(rows)
 
@@ -221,7 +224,7 @@ def sensitivity_table(sensitivity: DetectionSensitivity) -> str:
     rows = [f"| assumption | {' | '.join(cols)} |", "| --- |" + " ---: |" * len(cols)]
     for n, r in enumerate(sens.rows):
         label = text_cell(f"{r.assumption.name}: {r.assumption.value}")
-        cells = [f"{a * 1e3:.2f}" if np.isfinite(a) else "--" for a in r.a90_95.ravel()]
+        cells = [_a9095_cell(a) for a in r.a90_95.ravel()]
         if n == 0:
             label, cells = f"**{label}**", [f"**{c}**" for c in cells]
         rows.append(f"| {label} | " + " | ".join(cells) + " |")

@@ -40,7 +40,7 @@ from ..model.system import Model, as_parameters
 from ..model.geometry import gear_geometry
 from ..solvers.diagnostics import DIAGNOSTIC_INDICATORS, diagnostic_indicators
 from ..solvers.response import dof_index
-from ..solvers.error_response import error_steady_state
+from ..solvers.error_response import ErrorSteadyState, error_steady_state
 from ..solvers.period_maps import PropagatorCache
 from ..solvers.revolution import revolution_steady_state
 from ..model.tooth_stiffness import ToothProperties
@@ -407,9 +407,9 @@ def detection_studies(model: Model, depths: ArrayLike, mu0: ArrayLike | None = N
         solve = dict(n_revolutions=N, outputs=sigs, samples_per_period=s.samples_per_period, cache=cache,
                      panels_per_period=s.panels_per_period, gauss_points=s.gauss_points)
         healthy_mesh = cracked_mesh(q, 0.0, tooth=tooth).mesh
-        solved: dict[str, object] = {}
+        solved: dict[str, ErrorSteadyState] = {}
 
-        def response(kind: str) -> object:
+        def response(kind: str) -> ErrorSteadyState:
             if kind not in solved:
                 errors = {"fleet": errors_h, "validation": errors_v, "same-gear": errors_c}[kind]
                 solved[kind] = error_steady_state(healthy_mesh, errors, **solve)
@@ -465,7 +465,7 @@ class _Evaluation:
                unit: dict[tuple, NDArray[np.float64]]) -> NDArray[np.float64]:
         return averages + (self.noise[name] / math.sqrt(self.settings.n_revolutions)) * unit[name, role]
 
-    def start(self, i: int, q: GearParameters, h: object, v: object | None,
+    def start(self, i: int, q: GearParameters, h: ErrorSteadyState, v: ErrorSteadyState | None,
               unit: dict[tuple, NDArray[np.float64]]) -> None:
         """The healthy gears at mu0[i]: noise levels, references, thresholds' values, validation."""
         s = self.settings
@@ -497,7 +497,7 @@ class _Evaluation:
             if v is not None:
                 self.checks[i, k] = self._judged(self._noisy(v.averages[name], name, "validation", unit), name)
 
-    def add_cracked(self, i: int, j: int, c: object, unit: dict[tuple, NDArray[np.float64]]) -> None:
+    def add_cracked(self, i: int, j: int, c: ErrorSteadyState, unit: dict[tuple, NDArray[np.float64]]) -> None:
         for k, name in enumerate(self.sigs):
             if name in self.reference:
                 self.cracked[i, k, :, j] = self._judged(self._noisy(c.averages[name], name, "cracked", unit), name)

@@ -69,6 +69,14 @@ class Assumption:
         """``base`` with this assumption's settings (a ValueError names a value out of range)."""
         return replace(base, **dict(self.settings))
 
+    def parameters(self, p: GearParameters) -> GearParameters:
+        """``p`` at this assumption's load (both torques scaled)."""
+        return p if self.load == 1.0 else p.replace(T_p=self.load * p.T_p, T_g=self.load * p.T_g)
+
+    def tooth(self) -> ToothProperties | None:
+        """The teeth of this assumption's stiffness model (None: the book's, as the studies default)."""
+        return None if self.stiffness_model == "book" else ToothProperties.from_model(self.stiffness_model)
+
 
 #: The book's settings, then each assumption varied on its own (the book's values: common noise, 10
 #: revolutions, grade 6, 5 % false alarms, fleet baseline, the paper's load, the book's teeth, shaft
@@ -157,7 +165,7 @@ class DetectionSensitivity:
     def span_over_mu0(self, signal: str) -> NDArray[np.float64]:
         """Per row: how far ``signal``'s a90/95 moves over the friction coefficients, m (NaN where it
         finds no crack at some mu0)."""
-        k = self.signals.index(signal) if signal in self.signals else self._at(signal, self.mu0[0])[0]
+        k, _ = self._at(signal, float(self.mu0[0]))
         a = np.array([r.a90_95[k] for r in self.rows])
         return a.max(axis=-1) - a.min(axis=-1)
 
@@ -169,16 +177,13 @@ class DetectionSensitivity:
         return [f"{r.assumption.name}: {r.assumption.value}" for r, ok in zip(self.rows, w) if ok]
 
 
-def _variant_params(p: GearParameters, a: Assumption) -> GearParameters:
-    return p if a.load == 1.0 else p.replace(T_p=a.load * p.T_p, T_g=a.load * p.T_g)
-
-
 def _mesh_task(p: GearParameters, depths: NDArray[np.float64], mus: NDArray[np.float64],
-               signals: tuple[str, ...], stiffness_model: str,
+               signals: tuple[str, ...], assumption: Assumption,
                groups: tuple[tuple[DetectionSettings, ...], ...]) -> list[list[tuple[NDArray, NDArray]]]:
-    """The studies of one mesh (one load and tooth), a group of settings per solve, sharing the period
-    maps: per group, per settings, (a90/95, measured false alarms) of shape (n_sig, n_mu) each."""
-    tooth = None if stiffness_model == "book" else ToothProperties.from_model(stiffness_model)
+    """The studies of one mesh (the load and teeth of ``assumption``), a group of settings per solve,
+    sharing the period maps: per group, per settings, (a90/95, measured false alarms) of shape
+    (n_sig, n_mu) each."""
+    p, tooth = assumption.parameters(p), assumption.tooth()
     cache = PropagatorCache()
     out = []
     for group in groups:
@@ -221,16 +226,14 @@ def detection_sensitivity(model: Model, depths: ArrayLike, mu0: ArrayLike = (0.0
     for n, (a, s) in enumerate(zip(rows_in, variant)):
         key = tuple(getattr(s, f) for f in SOLVE_FIELDS)
         meshes.setdefault((a.load, a.stiffness_model), {}).setdefault(key, []).append(n)
-    tasks = [(load, model_name, tuple(solves.values())) for (load, model_name), solves in meshes.items()]
+    tasks = [tuple(solves.values()) for solves in meshes.values()]
     results = map_points(
-        _mesh_task,
-        [_variant_params(p, rows_in[solves[0][0]]) for _, _, solves in tasks],
-        [d] * len(tasks), [mus] * len(tasks), [tuple(signals)] * len(tasks),
-        [model_name for _, model_name, _ in tasks],
-        [tuple(tuple(variant[n] for n in group) for group in solves) for _, _, solves in tasks],
+        _mesh_task, [p] * len(tasks), [d] * len(tasks), [mus] * len(tasks), [tuple(signals)] * len(tasks),
+        [rows_in[solves[0][0]] for solves in tasks],  # any row of the mesh gives its load and teeth
+        [tuple(tuple(variant[n] for n in group) for group in solves) for solves in tasks],
         executor=executor)
     found: dict[int, tuple[NDArray, NDArray]] = {}
-    for (_, _, solves), result in zip(tasks, results):
+    for solves, result in zip(tasks, results):
         for group, values in zip(solves, result):
             found.update(zip(group, values))
     rows = tuple(SensitivityRow(a, *found[n]) for n, a in enumerate(rows_in))
