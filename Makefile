@@ -16,7 +16,7 @@ PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 HTML := _build/html
 
-.PHONY: book test test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
+.PHONY: book test test-book-checks test-precomputed test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
         placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student \
         pdf test-pdf test-static
 
@@ -29,6 +29,14 @@ $(STAMP): pyproject.toml requirements/lock.txt
 book: $(STAMP) build-book lite
 	@echo "Book built: file://$(CURDIR)/$(HTML)/index.html (static pages); the live chapters need http: make serve"
 	@-$(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)/index.html" >/dev/null 2>&1 || true
+
+# In `make test` and `make test-book` (BOOK_ORDER set) the build comes first in one graph, so
+# that each check of the built book starts as soon as what it reads is built, beside the others.
+ifdef BOOK_ORDER
+lite: build-book
+test-live test-precomputed: lite
+test-browser test-layout: build-book
+endif
 
 # The in-browser version (JupyterLite + Pyodide 0.27.7, offline) in $(HTML)/lite, from the chapter
 # views and a gearlib wheel of this checkout; every file verified against pinned hashes
@@ -79,12 +87,12 @@ book-student: $(STAMP) vendor
 	$(PY) scripts/student_edition.py --out $(STUDENT)
 	@echo "Student edition built: file://$(CURDIR)/$(STUDENT)/html/index.html"
 
-# Every test, two at a time (the project's machine has two cores): the three independent suites side
-# by side, then the book, its live check beside the checks of its static pages (test-book).
-# --output-sync keeps each suite's report in one piece.
+# Every test, two at a time (the project's machine has two cores), in one graph: the book build
+# starts at once, beside nbval, the unit tests and the oldest stack; the live check starts when the
+# live copy is built, and the checks of the static pages, the student and print editions and the
+# stored results take the other place as it frees. --output-sync keeps each report in one piece.
 test: $(STAMP)
-	$(MAKE) -j2 --output-sync=target test-notebooks test-unit test-oldest
-	$(MAKE) test-book
+	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 test-book-checks test-notebooks test-unit test-oldest
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
@@ -118,8 +126,10 @@ test-notebooks: $(STAMP)
 	    --nbval-sanitize-with tests/book/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 
-test-book: build-book lite
-	$(MAKE) -j2 --output-sync=target test-live test-static
+test-book:
+	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 test-book-checks
+
+test-book-checks: test-live test-precomputed test-static
 
 # The checks of the built pages (not live), one after another beside test-live.
 test-static: test-browser test-layout test-student test-pdf
@@ -127,7 +137,12 @@ test-static: test-browser test-layout test-student test-pdf
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium
 	@test -f $(HTML)/lite/index.html || $(MAKE) lite
-	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py tests/book/test_precomputed_data.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py
+
+# Every result the live copy loads (its gearlib wheel) recomputed natively and compared.
+test-precomputed: $(STAMP)
+	@test -f $(HTML)/lite/index.html || $(MAKE) lite
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_precomputed_data.py
 
 # Headless Chromium, network blocked, over every page of the built book (builds it if missing).
 test-browser: $(STAMP) chromium

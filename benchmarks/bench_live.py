@@ -12,9 +12,14 @@ Targets (issue "Derive once, start in a second"): kernel usable <= 10 s, first w
 <= 15 s, "Run all" done <= 30 s, slider <= 0.5 s, site <= 60 MB. ``--warm``: each chapter is opened
 twice in one browser context and the second visit is timed (the browser's HTTP cache holds what
 the first downloaded; the context is not routed, so that the cache works, and the host resolver
-reaches 127.0.0.1 only). ``--all``: every chapter of the book. Usage::
+reaches 127.0.0.1 only). ``--all``: every chapter of the book. Each chapter's cells are timed
+(the notebook's recorded timing, switched on in the served copy only): its first cell (the
+imports, package loading included) and its slowest cells. ``--imports``: first the import probe,
+a notebook of one step a cell (NumPy, SciPy, Matplotlib, ipywidgets, gearlib, the model, the first
+draw, SymPy) run cell by cell in a fresh context, with the download of each step
+(``--imports-only``: the probe alone). Usage::
 
-    .venv/bin/python benchmarks/bench_live.py [--warm] [--all | CHAPTER.ipynb ...]   # needs `make lite`
+    .venv/bin/python benchmarks/bench_live.py [--warm] [--imports | --imports-only] [--all | CHAPTER.ipynb ...]   # needs `make lite`
 """
 
 from __future__ import annotations
@@ -31,7 +36,36 @@ sys.path.insert(0, str(ROOT))
 from tests.book import live_driver as live  # noqa: E402
 
 
-def main(chapters: list[str], warm: bool = False) -> None:
+def imports_table(browser, base) -> None:
+    """The import probe (``live.import_probe``) in a fresh context: where the first seconds go."""
+    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    context.route("**/*", lambda r: r.abort() if urlparse(r.request.url).hostname != "127.0.0.1"
+                  else r.continue_())
+    r = live.import_probe(context.new_page(), base)
+    context.close()
+    print(f"# where the first seconds go (cold cache): kernel ready {r['t_kernel_idle_s']:.1f} s, "
+          f"{r['bytes_to_kernel'] / 1e6:.1f} MB downloaded until then")
+    print("| step | wall (s) | in the kernel (s) | downloaded (MB) |")
+    print("|---|---|---|---|")
+    for s in r["steps"]:
+        print(f"| {s['step']} | {s['wall_s']:.2f} | {s['kernel_s']:.2f} | {s['downloaded_mb']:.1f} |")
+
+
+def cells_table(rows) -> None:
+    """Each chapter's cells: the first (its imports), all cells together and the slowest three."""
+    print("| chapter | first cell: imports (s) | all cells (s) | slowest cells (s) |")
+    print("|---|---|---|---|")
+    for chapter, r, _ in rows:
+        times = r.get("cell_times") or []
+        if not times:
+            print(f"| {chapter} | - | - | - |")
+            continue
+        slow = sorted(times[1:], key=lambda t: -t[2])[:3]
+        slowest = "; ".join(f"[{i}] `{first[:40]}` {dt:.1f}" for i, first, dt in slow)
+        print(f"| {chapter} | {times[0][2]:.1f} | {sum(t[2] for t in times):.1f} | {slowest} |")
+
+
+def main(chapters: list[str], warm: bool = False, imports: bool = False) -> None:
     from playwright.sync_api import sync_playwright
 
     html = ROOT / "_build" / "html"
@@ -41,6 +75,8 @@ def main(chapters: list[str], warm: bool = False) -> None:
     rows = []
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=live.CHROMIUM, args=live.CHROMIUM_ARGS)
+        if imports:
+            imports_table(browser, base)
         for chapter in chapters:
             context = browser.new_context(viewport={"width": 1400, "height": 1000})  # cold cache
             off_site: list[str] = []
@@ -68,6 +104,8 @@ def main(chapters: list[str], warm: bool = False) -> None:
         slider = r.get("slider", {}).get("t_new_figure_s", float("nan"))
         print(f"| {chapter} | {r['t_kernel_idle_s']:.1f} | {r.get('t_first_widget_figure_s', float('nan')):.1f} | "
               f"{r['t_run_all_done_s']:.1f} | {slider:.2f} | {r['bytes_served'] / 1e6:.1f} | {n_off} |")
+    print()
+    cells_table(rows)
 
 
 if __name__ == "__main__":
@@ -76,4 +114,8 @@ if __name__ == "__main__":
     names = [a for a in args if not a.startswith("--")]
     if "--all" in args:
         names = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
-    main(names or ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"], warm=warm)
+    if "--imports-only" in args:
+        names = []
+    elif not names:
+        names = ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"]
+    main(names, warm=warm, imports="--imports" in args or "--imports-only" in args)

@@ -72,7 +72,12 @@ class Handler(http.server.SimpleHTTPRequestHandler):
             path = Path(self.translate_path(self.path))
             if path.is_file():
                 body = json.loads(path.read_text())
-                body.setdefault("jupyter-config-data", {})["exposeAppInBrowser"] = "true"
+                config = body.setdefault("jupyter-config-data", {})
+                config["exposeAppInBrowser"] = "true"
+                # and each cell's run is timed (its metadata "execution": kernel message times)
+                if "settingsOverrides" in config:
+                    config["settingsOverrides"].setdefault(
+                        "@jupyterlab/notebook-extension:tracker", {})["recordTiming"] = True
                 data = json.dumps(body).encode()
                 self.send_response(200)
                 self.send_header("Content-Type", "application/json")
@@ -117,7 +122,8 @@ JS_STATE = """() => {
                 errors: outs.filter(o => o.output_type === 'error').map(o => o.ename + ': ' + o.evalue),
                 stderr: outs.filter(o => o.output_type === 'stream' && o.name === 'stderr').map(o => [].concat(o.text).join('')),
                 stdout: outs.filter(o => o.output_type === 'stream' && o.name === 'stdout').map(o => [].concat(o.text).join('')).join(''),
-                first: c.sharedModel.getSource().split('\\n')[0].slice(0, 70)});
+                first: c.sharedModel.getSource().split('\\n')[0].slice(0, 70),
+                timing: c.getMetadata ? (c.getMetadata('execution') || null) : null});
   }
   return {ready: true, loaded: Boolean(w.context && w.context.isReady),
           kernel: kernel ? kernel.status : null, kernelName: kernel ? kernel.name : null,
@@ -223,6 +229,7 @@ def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="note
     res["errors"] = [(c["index"], c["first"], c["errors"]) for c in st["cells"] if c["errors"]]
     res["stderr"] = [(c["index"], s[:300]) for c in st["cells"] for s in c["stderr"]]
     res["never_ran"] = [c["index"] for c in st["cells"] if c["count"] is None]
+    res["cell_times"] = cell_times(st)
     res["bytes_served"] = COUNTER.total()
     res["requests"] = len(COUNTER.requests)
     if shots:
@@ -233,6 +240,23 @@ def run_notebook(page, base, name, timeout_s, slider=None, shots=None, app="note
     res["largest_transfers"] = [(p, round(n / 1e6, 2)) for p, n in by_file[:15]]
     res["files"] = sorted(p for p, _ in by_file)
     return res
+
+
+def cell_times(state):
+    """Each code cell's run, from the kernel's "busy" to its "idle" message (s): ``(index, first
+    line, seconds)``, the cells without a recorded run left out. In the browser the time includes
+    loading the packages the cell imports (Pyodide loads them before it runs the cell)."""
+    from datetime import datetime
+
+    out = []
+    for c in state["cells"]:
+        t = c.get("timing") or {}
+        busy, idle = t.get("iopub.status.busy"), t.get("iopub.status.idle")
+        if busy and idle:
+            dt = (datetime.fromisoformat(idle.replace("Z", "+00:00"))
+                  - datetime.fromisoformat(busy.replace("Z", "+00:00"))).total_seconds()
+            out.append((c["index"], c["first"], round(dt, 3)))
+    return out
 
 
 def move_slider(page, label, shots):
@@ -341,3 +365,56 @@ def edit_and_run_all(page, old, new, timeout_s=600):
 def displayed_figures(page):
     """The PNG figures the cells displayed (their first 4000 base64 characters), in cell order."""
     return page.evaluate(JS_DISPLAYED_FIGURES)
+
+
+#: The import probe's cells, one step each, in the order a chapter's first cell takes them.
+IMPORT_PROBE = (
+    ("import numpy", "import numpy"),
+    ("import scipy.linalg", "import scipy.linalg"),
+    ("import scipy.integrate", "import scipy.integrate"),
+    ("import matplotlib.pyplot (inline backend)", "%matplotlib inline\nimport matplotlib.pyplot as plt"),
+    ("import ipywidgets", "import ipywidgets"),
+    ("import gearlib", "import gearlib"),
+    ("import gearlib.figures", "import gearlib.figures"),
+    ("import gearlib.widgets", "import gearlib.widgets"),
+    ("build the model (gear_system)", "p = gearlib.GearParameters()\nsystem = gearlib.gear_system(p)"),
+    ("first draw (mesh stiffness figure)",
+     "fig = gearlib.figures.mesh_stiffness_figure(p)\nfig.canvas.draw()\nplt.close(fig)"),
+    ("import sympy", "import sympy"),
+)
+
+
+def import_probe(page, base, steps=IMPORT_PROBE, timeout_s=300):
+    """Where a chapter's first seconds go in the browser: a notebook of one step a cell (``steps``:
+    ``(label, code)``) is written into the live site's browser storage, opened (the kernel starts cold
+    unless the context's cache is warm) and run cell by cell. Returns the kernel's start and, for each
+    step, its wall time (from the run command to the kernel idle again, package loading included),
+    the kernel's own busy-to-idle time and the bytes downloaded meanwhile."""
+    nb = {"nbformat": 4, "nbformat_minor": 5,
+          "metadata": {"kernelspec": {"name": "python", "display_name": "Python (Pyodide)", "language": "python"}},
+          "cells": [{"cell_type": "code", "id": f"probe-{i}", "metadata": {}, "execution_count": None,
+                     "outputs": [], "source": code} for i, (_, code) in enumerate(steps)]}
+    page.goto(f"{base}/lite/tree/index.html")
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.serviceManager", timeout=120_000)
+    page.evaluate("""async (nb) => {
+      await window.jupyterapp.serviceManager.contents.save('import_probe.ipynb',
+        {type: 'notebook', format: 'json', content: nb}); }""", nb)
+    t0 = time.perf_counter()
+    COUNTER.reset()
+    page.goto(f"{base}/lite/notebooks/index.html?path=import_probe.ipynb")
+    wait_state(page, lambda s: s.get("ready") and s.get("loaded") and s.get("kernel") == "idle",
+               180, "probe: kernel ready")
+    res = {"t_kernel_idle_s": round(time.perf_counter() - t0, 2), "bytes_to_kernel": COUNTER.total(), "steps": []}
+    for i, (label, _) in enumerate(steps):
+        n0, t1 = COUNTER.total(), time.perf_counter()
+        page.evaluate("""(i) => { const nb = window.jupyterapp.shell.currentWidget.content;
+          nb.activeCellIndex = i; return window.jupyterapp.commands.execute('notebook:run-cell'); }""", i)
+        st = wait_state(page, lambda s: s["kernel"] == "idle" and s["cells"][i]["count"] is not None,
+                        timeout_s, f"probe: {label}")
+        wall = time.perf_counter() - t1
+        if st["cells"][i]["errors"]:
+            raise RuntimeError(f"probe step {label!r} failed: {st['cells'][i]['errors']}")
+        kernel = {t[0]: t[2] for t in cell_times(st)}.get(i)
+        res["steps"].append({"step": label, "wall_s": round(wall, 2), "kernel_s": kernel,
+                             "downloaded_mb": round((COUNTER.total() - n0) / 1e6, 2)})
+    return res

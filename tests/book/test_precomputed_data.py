@@ -39,4 +39,7 @@ def test_a_stored_result_is_what_the_code_computes_now(key):
     call = stored["call"]
     fn = getattr(importlib.import_module(call["module"]), call["name"])
     assert stored["tag"] == call_tag(fn, call["args"], call["kwargs"])  # the tag the chapter's call has
-    assert same_result(stored["result"], fn(*call["args"], **call["kwargs"]), rtol=1e-9)
+    # rtol: a multi-threaded BLAS sums in another order, and the indicators that subtract nearly
+    # equal records keep fewer digits (5.6e-8 measured with two OpenBLAS threads, against a build
+    # made with one); code that computes something else moves them far more.
+    assert same_result(stored["result"], fn(*call["args"], **call["kwargs"]), rtol=1e-6)
