@@ -1,8 +1,9 @@
 """Command line of gearlib.
 
 ``python -m gearlib scorecard [--json] [--set NAME=VALUE ...]``: the paper's numbers next to the model's.
-``python -m gearlib figures --out DIR [--format svg|pdf|png]``: every figure of the paper as the book
-regenerates it, one file per figure (needs the ``figures`` extra).
+``python -m gearlib figures --out DIR [--format svg|pdf|png] [--layout book|slides] [--chapter NAME|all]``:
+every figure of the paper as the book regenerates it, one file per figure, and with ``--chapter`` the
+chapters' own figures too (those of ``gearlib.course_kit.CHAPTER_FIGURE_SET``; needs the ``figures`` extra).
 ``python -m gearlib crack --depth Q [--mu0 MU] [--angle DEG] [--dof y_p] [--tooth-model book] [--json] [--set ...]``: the
 condition indicators of the steady vibration over one pinion revolution with a root crack of depth
 Q (m) on one pinion tooth, next to the healthy gear's (:mod:`gearlib.studies.cracked_tooth`).
@@ -36,6 +37,9 @@ def _parser() -> argparse.ArgumentParser:
     fg.add_argument("--format", choices=FIGURE_FORMATS, default="svg", help="file format (default: svg)")
     fg.add_argument("--layout", choices=("book", "slides"), default="book",
                     help="book: the chapters' figures, a column wide; slides: 16:9, panels side by side")
+    fg.add_argument("--chapter", action="append", default=[], metavar="NAME",
+                    help="also write this chapter's own figures (repeatable; 'all': every chapter's), e.g. "
+                         "forensics, crack_detection")
     ck = sub.add_parser("crack", help="condition indicators of a pinion with a cracked tooth")
     ck.add_argument("--depth", type=float, required=True, metavar="Q", help="crack depth at the tooth root, m")
     ck.add_argument("--angle", type=float, default=45.0, metavar="DEG", help="crack angle, degrees (default 45)")
@@ -117,7 +121,7 @@ def _table(data: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _figures(out: str, fmt: str, layout: str = "book") -> int:
+def _figures(out: str, fmt: str, layout: str = "book", chapters: Sequence[str] = ()) -> int:
     try:
         import matplotlib
     except ImportError:
@@ -125,10 +129,16 @@ def _figures(out: str, fmt: str, layout: str = "book") -> int:
               file=sys.stderr)
         return 2
     matplotlib.use("Agg")  # files only, never a window
-    from .course_kit import write_paper_figures
+    from .course_kit import write_chapter_figures, write_paper_figures
 
     try:
         paths = write_paper_figures(out, fmt, layout=layout)
+        if chapters:
+            paths += write_chapter_figures(out, fmt, layout=layout,
+                                           chapters=None if "all" in chapters else list(chapters))
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     except OSError as exc:
         print(f"error: cannot write the figures into {out}: {exc}", file=sys.stderr)
         return 2
@@ -140,7 +150,7 @@ def _figures(out: str, fmt: str, layout: str = "book") -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "figures":
-        return _figures(args.out, args.format, args.layout)
+        return _figures(args.out, args.format, args.layout, args.chapter)
     try:
         params = _params(args.set)
     except ValueError as exc:

@@ -14,6 +14,12 @@ figure made shorter, the legend keeping the entries of the panels kept), with th
 labels the shared axes had left to the other panels. The figures are the book's: 3.5 in wide, text
 of at least 12 pt (``gearlib.figures._style``), so they read on a slide too.
 
+:data:`CHAPTER_FIGURE_SET` holds the chapters' own figures, those that are not the paper's (the
+forensics chapter's bound, stability and fingerprint, the detection chapter's probability, spread,
+smallest-crack and POD figures, ...), each drawn by the chapter's call with the chapter's inputs;
+:func:`write_chapter_figures` writes them, ``python -m gearlib figures --chapter NAME`` (or
+``--chapter all``) on the command line.
+
 ``layout="slides"`` (``--layout slides``) writes the same figures for a 16:9 slide instead of a
 book column: 13.33 x 7.5 in (a 1920 x 1080 slide at 144 dpi), the panels side by side (four in a
 2 x 2 grid), the same 12 pt text, which is then 24 px on a 1080p screen.
@@ -25,7 +31,7 @@ PDF files, so two runs give byte-identical files.
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -33,6 +39,7 @@ from pathlib import Path
 
 import matplotlib
 import matplotlib.pyplot as plt
+import numpy as np
 from matplotlib.figure import Figure
 
 from .figures._style import figure_legend, styled
@@ -40,7 +47,19 @@ from .model.geometry import gear_geometry
 from .model.parameters import GearParameters, takes_model
 from .solvers.simulation import TimeResponse, simulate
 from .studies.comparison import FrictionComparison, friction_comparison
-from .studies.modal_studies import MeanSystemResponse, mean_system_response
+from .studies.detection import DetectionSettings, DetectionStudy, detection_study
+from .studies.forensics import FrictionBound, FrictionStability, StabilityBorder, friction_bound, \
+    friction_stability, stability_border
+from .studies.identification import identification_study
+from .studies.modal_studies import MeanSystemResponse, bearing_stiffness_scan, mean_system_response
+from .studies.reconstruction import Reconstruction, reconstruction_candidates, reconstruction_search
+from .model.tooth_stiffness import max_crack_depth
+from .figures.detection import detection_probability_figure, indicator_spread_figure, pod_curve_figure, \
+    smallest_detectable_figure
+from .figures.forensics import fingerprint_figure, friction_bound_figure, friction_stability_figure
+from .figures.friction import friction_arms_figure, friction_power_figure, sliding_velocity_figure
+from .figures.modes import modes_vs_bearing_stiffness_figure
+from .figures.scorecard import identification_figure
 from .figures.friction import friction_force_torque_figure
 from .figures.geometry import meshing_schematic
 from .figures.model import six_dof_schematic
@@ -49,8 +68,9 @@ from .figures.response import harmonic_bars_figure, spectrum_figure, time_respon
 from .figures.stiffness import mesh_stiffness_figure
 
 __all__ = [
-    "PaperFigure", "PAPER_FIGURE_SET", "FORMATS", "LAYOUTS", "PNG_DPI", "SLIDE_SIZE_IN", "draw_paper_figure",
-    "save_figure", "write_paper_figures",
+    "PaperFigure", "PAPER_FIGURE_SET", "ChapterFigure", "CHAPTER_FIGURE_SET", "FORMATS", "LAYOUTS", "PNG_DPI",
+    "SLIDE_SIZE_IN", "draw_paper_figure", "draw_chapter_figure", "save_figure", "write_paper_figures",
+    "write_chapter_figures", "KIT_CHAPTERS", "DETECTION_MU0",
 ]
 
 #: Layouts of the course kit: the book's column, or a 16:9 slide.
@@ -97,6 +117,31 @@ class _Studies:
     def runs(self) -> tuple[TimeResponse, TimeResponse]:
         """The spectra chapter's time integrations without and with friction."""
         return simulate(self.p.replace(mu0=0.0), **SPECTRA_RUN), simulate(self.p, **SPECTRA_RUN)
+
+    # the chapters' own studies, with the chapters' inputs (the chapter named on each)
+    @cached_property
+    def bound(self) -> FrictionBound:  # book/forensics.ipynb
+        mus = np.unique(np.append(np.geomspace(0.01, 0.99, 24), self.p.mu0))
+        return friction_bound(self.p, mus)
+
+    @cached_property
+    def stability(self) -> tuple[FrictionStability, StabilityBorder]:  # book/forensics.ipynb
+        mu_grid, arm_scales = np.linspace(0.02, 0.9, 12), np.geomspace(1, 500, 12)
+        return friction_stability(self.p, mu_grid, arm_scales), stability_border(self.p)
+
+    @cached_property
+    def reconstructions(self) -> list[Reconstruction]:  # book/forensics.ipynb
+        return reconstruction_search(self.p)
+
+    @cached_property
+    def detection(self) -> DetectionStudy:  # book/crack_detection.ipynb
+        depths = np.linspace(0.2e-3, 0.95 * max_crack_depth(self.p), 18)
+        return detection_study(self.p, depths, DETECTION_MU0, settings=DetectionSettings())
+
+    @property
+    def detection_mu_index(self) -> int:
+        """The index of the parameters' mu0 in :data:`DETECTION_MU0` (0.1 in the book)."""
+        return int(np.argmin(np.abs(DETECTION_MU0 - self.p.mu0)))
 
 
 # --- the builders: the chapters' calls --------------------------------------------------------------
@@ -181,6 +226,104 @@ PAPER_FIGURE_SET: tuple[PaperFigure, ...] = (
     PaperFigure("11", "harmonic_amplitudes", "spectra", _harmonics),
 )
 _BY_NUMBER = {f.number: f for f in PAPER_FIGURE_SET}
+
+
+#: The detection chapter's friction coefficients (book/crack_detection.ipynb).
+DETECTION_MU0 = np.array([0.0, 0.05, 0.1, 0.2, 0.3])
+
+
+# --- the chapters' own figures -----------------------------------------------------------------------
+def _friction_arms(s: _Studies) -> Figure:  # book/friction.ipynb
+    return friction_arms_figure(s.p, n_periods=2)
+
+
+def _sliding_velocity(s: _Studies) -> Figure:  # book/friction.ipynb
+    return sliding_velocity_figure(s.p, n_periods=1)
+
+
+def _friction_power(s: _Studies) -> Figure:  # book/friction.ipynb
+    return friction_power_figure(s.p, n_periods=1)
+
+
+def _bearing_scan(s: _Studies) -> Figure:  # book/linear_modes.ipynb
+    return modes_vs_bearing_stiffness_figure(bearing_stiffness_scan(s.p, np.logspace(7, 9, 41)))
+
+
+def _identification(s: _Studies) -> Figure:  # book/gaps.ipynb
+    return identification_figure(identification_study(s.p))
+
+
+def _bound(s: _Studies) -> Figure:  # book/forensics.ipynb
+    return friction_bound_figure(s.bound)
+
+
+def _stability(s: _Studies) -> Figure:  # book/forensics.ipynb
+    return friction_stability_figure(*s.stability)
+
+
+def _fingerprint(s: _Studies) -> Figure:  # book/forensics.ipynb
+    results = s.reconstructions
+    ours = next(r for r in results if r.hypothesis.name == "ours")
+    top = reconstruction_candidates(results)[:3]
+    return fingerprint_figure([ours, *top], ["ours"] + [f"reconstruction {k}" for k in (1, 2, 3)])
+
+
+def _detection_probability(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    i_mu = s.detection_mu_index
+    return detection_probability_figure(s.detection, signals=("y_p", "x_p"), mu_indices=(0, i_mu, -1),
+                                        reference=i_mu)
+
+
+def _indicator_spread(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    study, i_mu = s.detection, s.detection_mu_index
+    smallest = study.smallest_detectable[i_mu, study.signals.index("y_p")]
+    m_best = int(np.nanargmin(np.nan_to_num(smallest, nan=np.inf)))
+    return indicator_spread_figure(study, study.indicators[m_best], smallest[m_best], mu_index=i_mu)
+
+
+def _smallest_detectable(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    return smallest_detectable_figure(s.detection)
+
+
+def _pod_curves(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    return pod_curve_figure(s.detection, mu_indices=(0, s.detection_mu_index, len(DETECTION_MU0) - 1))
+
+
+@dataclass(frozen=True)
+class ChapterFigure:
+    """One of a chapter's own figures (not the paper's): its chapter, a file-name slug, the builder."""
+
+    chapter: str
+    slug: str
+    builder: Callable[[_Studies], Figure]
+
+    @property
+    def stem(self) -> str:
+        """File name without suffix: ``forensics_friction_bound``, ..."""
+        return f"{self.chapter}_{self.slug}"
+
+
+#: The chapters' own figures the course kit draws, chapter by chapter in the book's order. The
+#: chapters' other figures are the paper's (:data:`PAPER_FIGURE_SET`) or not yet here: those of
+#: time response, beyond, gaps (the damping study), the scorecard, the cracked tooth, your gear pair
+#: and stiffness models, and the detection chapter's two example signals (``tests/test_cli.py``
+#: lists them, so that a chapter's new figure is either added or listed).
+CHAPTER_FIGURE_SET: tuple[ChapterFigure, ...] = (
+    ChapterFigure("friction", "friction_arms", _friction_arms),
+    ChapterFigure("friction", "sliding_velocity", _sliding_velocity),
+    ChapterFigure("friction", "friction_power", _friction_power),
+    ChapterFigure("linear_modes", "modes_vs_bearing_stiffness", _bearing_scan),
+    ChapterFigure("gaps", "identification", _identification),
+    ChapterFigure("forensics", "friction_bound", _bound),
+    ChapterFigure("forensics", "friction_stability", _stability),
+    ChapterFigure("forensics", "fingerprint", _fingerprint),
+    ChapterFigure("crack_detection", "detection_probability", _detection_probability),
+    ChapterFigure("crack_detection", "indicator_spread", _indicator_spread),
+    ChapterFigure("crack_detection", "smallest_detectable", _smallest_detectable),
+    ChapterFigure("crack_detection", "pod_curves", _pod_curves),
+)
+#: The chapters :data:`CHAPTER_FIGURE_SET` draws figures of, in the book's order.
+KIT_CHAPTERS: tuple[str, ...] = tuple(dict.fromkeys(f.chapter for f in CHAPTER_FIGURE_SET))
 
 
 #: Height of a figure that does not scale with its panels (legend, axis labels), inches.
@@ -301,6 +444,58 @@ def write_paper_figures(out_dir: str | Path, fmt: str = "svg", params: GearParam
     paths = []
     for entry in PAPER_FIGURE_SET:
         fig = _draw(entry, studies, layout)
+        path = out / f"{entry.stem}.{fmt}"
+        try:
+            save_figure(fig, path, fmt)
+        finally:
+            plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+def _chapter_entries(chapters: Sequence[str] | None) -> list[ChapterFigure]:
+    if chapters is None:
+        return list(CHAPTER_FIGURE_SET)
+    unknown = [c for c in chapters if c not in KIT_CHAPTERS]
+    if unknown:
+        raise ValueError(f"chapters={unknown!r} is invalid: the chapters with figures of their own here are "
+                         f"{', '.join(KIT_CHAPTERS)}")
+    return [f for f in CHAPTER_FIGURE_SET if f.chapter in chapters]
+
+
+@takes_model(arg="params")
+def draw_chapter_figure(stem: str, params: GearParameters | None = None, layout: str = "book") -> Figure:
+    """The chapter figure ``stem`` (a :attr:`ChapterFigure.stem`, e.g. ``"forensics_friction_bound"``),
+    laid out for the book's column or a slide (``layout``, one of :data:`LAYOUTS`)."""
+    by_stem = {f.stem: f for f in CHAPTER_FIGURE_SET}
+    if stem not in by_stem:
+        raise ValueError(f"stem={stem!r} is invalid: the chapter figures are {', '.join(by_stem)}")
+    _check_layout(layout)
+    fig = by_stem[stem].builder(_Studies(GearParameters() if params is None else params))
+    if layout == "slides":
+        _slide_layout(fig)
+    return fig
+
+
+@takes_model(arg="params")
+def write_chapter_figures(out_dir: str | Path, fmt: str = "svg", params: GearParameters | None = None,
+                          layout: str = "book", chapters: Sequence[str] | None = None) -> list[Path]:
+    """Write the chapters' own figures (:data:`CHAPTER_FIGURE_SET`, or those of ``chapters``, names of
+    :data:`KIT_CHAPTERS`) into ``out_dir`` as ``fmt``, named ``<chapter>_<slug>.<fmt>``, as
+    :func:`write_paper_figures` writes the paper's; returns their paths in the book's order. The
+    forensics and detection figures solve their chapters' studies (about a minute together)."""
+    if fmt not in FORMATS:
+        raise ValueError(f"fmt={fmt!r} is invalid: valid formats are {', '.join(FORMATS)}")
+    _check_layout(layout)
+    entries = _chapter_entries(chapters)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    studies = _Studies(GearParameters() if params is None else params)
+    paths = []
+    for entry in entries:
+        fig = entry.builder(studies)
+        if layout == "slides":
+            _slide_layout(fig)
         path = out / f"{entry.stem}.{fmt}"
         try:
             save_figure(fig, path, fmt)

@@ -1,6 +1,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -308,3 +309,69 @@ def test_figures_command_writes_slides(tmp_path):
     wide = [n for n, (w, h) in sizes.items() if w > 1.5 * h]
     assert len(wide) >= 10, sizes  # all but the drawn model (equal aspect) are landscape
     assert run("figures", "--out", str(tmp_path / "x"), "--layout", "poster").returncode == 2
+
+
+def test_figures_command_writes_a_chapters_own_figures_for_slides(tmp_path):
+    out = run("figures", "--out", str(tmp_path / "s"), "--format", "png", "--layout", "slides",
+              "--chapter", "forensics", "--chapter", "friction")
+    assert out.returncode == 0, out.stderr
+    from PIL import Image
+
+    names = sorted(p.name for p in (tmp_path / "s").glob("*.png"))
+    assert [n for n in names if not n.startswith("fig")] == [
+        "forensics_fingerprint.png", "forensics_friction_bound.png", "forensics_friction_stability.png",
+        "friction_friction_arms.png", "friction_friction_power.png", "friction_sliding_velocity.png"]
+    assert len(names) == 12 + 6
+    for n in names:
+        if not n.startswith("fig"):
+            w, h = Image.open(tmp_path / "s" / n).size
+            assert w > 1.5 * h, (n, w, h)  # a slide, landscape
+    bad = run("figures", "--out", str(tmp_path / "x"), "--chapter", "nonsense")
+    assert bad.returncode == 2 and "chapters=['nonsense'] is invalid" in bad.stderr
+    assert "crack_detection" in bad.stderr and "Traceback" not in bad.stderr
+
+
+#: The chapters' figure calls the course kit does not draw yet (CHAPTER_FIGURE_SET says so):
+#: chapter -> figure functions. A chapter's new figure must be added to the kit or listed here.
+NOT_IN_THE_KIT = {
+    "beyond": {"convergence_check_figure", "floquet_multipliers_figure", "order_plot_figure",
+               "stability_chart_figure"},
+    "crack_detection": {"real_gear_spectrum_figure", "processing_figure"},
+    "cracked_tooth": {"crack_indicator_figure", "cracked_mesh_stiffness_figure", "pair_stiffness_figure",
+                      "revolution_signal_figure", "sideband_figure"},
+    "equations": {"friction_power_figure"},
+    "gaps": {"damping_assumption_figure"},
+    "scorecard": {"paper_vs_ours_figure"},
+    "stiffness_models": {"stiffness_models_figure"},
+    "time_response": {"periodic_check_figure", "transient_figure"},
+    "your_gear_pair": {"harmonic_bars_figure", "pair_stiffness_figure"},
+}
+
+
+def test_every_chapter_figure_is_in_the_course_kit_or_listed():
+    """Each figure function a chapter calls draws one of the paper's figures of that chapter, one of
+    the kit's chapter figures, or is listed in NOT_IN_THE_KIT."""
+    import gearlib.figures
+    from gearlib.course_kit import CHAPTER_FIGURE_SET, PAPER_FIGURE_SET
+
+    book = Path(__file__).resolve().parents[1] / "book"
+    figure_functions = {n for n in gearlib.figures.__all__ if n.endswith(("_figure", "_schematic"))}
+
+    def drawn(entry) -> set[str]:
+        names = set(entry.builder.__code__.co_names)
+        return names & figure_functions
+
+    kit: dict[str, set[str]] = {}
+    for entry in (*PAPER_FIGURE_SET, *CHAPTER_FIGURE_SET):
+        kit.setdefault(entry.chapter, set()).update(drawn(entry))
+    missing = {}
+    for nb in sorted(book.glob("*.ipynb")):
+        cells = json.loads(nb.read_text())["cells"]
+        code = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+        called = set(re.findall(r"\b(\w+)\(", code)) & figure_functions
+        left = called - kit.get(nb.stem, set()) - NOT_IN_THE_KIT.get(nb.stem, set())
+        if left:
+            missing[nb.stem] = sorted(left)
+        stale = NOT_IN_THE_KIT.get(nb.stem, set()) & kit.get(nb.stem, set())
+        assert not stale, f"{nb.stem}: {sorted(stale)} are in the kit now; take them off NOT_IN_THE_KIT"
+    assert not missing, f"figures of the chapters that are neither in the course kit nor listed: {missing}"
