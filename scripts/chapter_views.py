@@ -117,6 +117,20 @@ def glued_values(nb: nbformat.NotebookNode) -> tuple[dict[str, object], dict[str
     return values, images
 
 
+def glued_widths(nb: nbformat.NotebookNode) -> dict[str, int]:
+    """The width (CSS px) each glued PNG is shown at, where its output says (a 2x "retina" PNG is
+    shown at half its pixel width), by name."""
+    widths = {}
+    for cell in nb.cells:
+        for o in cell.get("outputs", []):
+            meta = o.get("metadata", {})
+            name = meta.get("scrapbook", {}).get("name")
+            width = meta.get("image/png", {}).get("width")
+            if name is not None and width is not None:
+                widths[name] = int(width)
+    return widths
+
+
 @dataclass
 class _Context:
     numbering: Numbering
@@ -125,6 +139,7 @@ class _Context:
     images: dict[str, str]
     chapter: str
     attachments: dict[str, dict[str, str]] = field(default_factory=dict)
+    widths: dict[str, int] = field(default_factory=dict)
 
 
 def _role(ctx: _Context, name: str, content: str) -> str:
@@ -177,7 +192,8 @@ def _directive(ctx: _Context, name: str, argument: str, options: dict[str, str],
         ctx.attachments[f"{argument}.png"] = {"image/png": ctx.images[argument]}
         number = ctx.numbering.figures.get(label, "Figure")
         alt = html.escape(f"{number}: {_alt_text(body) or argument}", quote=True)
-        return (f'<p align="center"><img src="attachment:{argument}.png" alt="{alt}"/></p>\n\n'
+        width = f' width="{ctx.widths[argument]}"' if argument in ctx.widths else ""
+        return (f'<p align="center"><img src="attachment:{argument}.png"{width} alt="{alt}"/></p>\n\n'
                 f"*{number}.* {body}")
     if name == "exercise":
         return f"#### {ctx.numbering.exercises.get(options.get('label', ''), 'Exercise')}\n\n{body}"
@@ -314,7 +330,7 @@ def view(path: Path, numbering: Numbering, bib: dict[str, tuple[str, str]]) -> n
         if "remove-cell" in tags and cell.cell_type != "code":
             continue
         if cell.cell_type == "markdown":
-            ctx = _Context(numbering, bib, values, images, path.stem)
+            ctx = _Context(numbering, bib, values, images, path.stem, widths=glued_widths(nb))
             out.cells.extend(_markdown_cells(render_text(ctx, cell.source), ctx.attachments))
             continue
         c = copy.deepcopy(cell)

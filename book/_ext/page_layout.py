@@ -72,11 +72,18 @@ def _label_cells(table: str) -> str:
 
 
 _FIGURE_IMG = re.compile(r'(<figure\b[^>]*>\s*)(<img\b[^>]*\bsrc="([^"]+)"[^>]*>)', re.S)
+#: A figure shown smaller than its pixels (a 2x PNG) is already wrapped by Sphinx in a link to it.
+_FIGURE_LINK = re.compile(r'(<figure\b[^>]*>\s*)<a class="reference internal image-reference" href="([^"]+)">')
 
 
 def _full_size_link(m: re.Match[str]) -> str:
     return (f'{m.group(1)}<a class="figure-full-size" href="{m.group(3)}" '
             f'title="Open the figure full size">{m.group(2)}</a>')
+
+
+def _mark_full_size_link(m: re.Match[str]) -> str:
+    return (f'{m.group(1)}<a class="reference internal image-reference figure-full-size" href="{m.group(2)}" '
+            f'title="Open the figure full size">')
 
 
 #: Columns that explain rather than quantify: hidden in the compact (phone) view of a table.
@@ -102,7 +109,7 @@ def table_labels(app: Any, pagename: str, templatename: str, context: dict, doct
         first = next((m for m in _TABLE.finditer(body) if _has_explanations(m.group(0))), None)
         if first is not None:  # one button for the page, before its first such table
             body = body[: first.start()] + _COMPACT_TOGGLE + body[first.start():]
-        context["body"] = _FIGURE_IMG.sub(_full_size_link, body)
+        context["body"] = _FIGURE_IMG.sub(_full_size_link, _FIGURE_LINK.sub(_mark_full_size_link, body))
 
 
 def drop_thebe(app: Any, pagename: str, templatename: str, context: dict, doctree: Any) -> None:

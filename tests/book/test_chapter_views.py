@@ -9,6 +9,7 @@ tests/book/test_book_browser.py.
 from __future__ import annotations
 
 import ast
+import base64
 import importlib.util
 import re
 import sys
@@ -69,10 +70,16 @@ def test_every_glued_figure_and_number_reaches_the_view(name):
     nb = _view(name)
     attached = {k for c in nb.cells for k in c.get("attachments", {})}
     assert attached == {f"{f}.png" for f in figures}
+    widths = cv.glued_widths(source)
     for cell in nb.cells:
         for key, bundle in cell.get("attachments", {}).items():
             assert bundle["image/png"] == images[key[:-4]]
             assert f'src="attachment:{key}"' in cell.source
+            # a 2x PNG is shown at its output's width, half its pixels (the chapters draw "retina")
+            png = base64.b64decode(bundle["image/png"])
+            pixels = int.from_bytes(png[16:20], "big")
+            assert widths[key[:-4]] == pixels // 2, key
+            assert f'src="attachment:{key}" width="{pixels // 2}"' in cell.source
     # every role of the prose had a stored value (render would raise otherwise): check a formatted one
     roles = re.findall(r"\{glue:text\}`([\w]+):([^`]+)`", md)
     assert roles
