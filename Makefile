@@ -35,7 +35,7 @@ book: $(STAMP) build-book lite
 ifdef BOOK_ORDER
 lite: build-book
 test-live test-precomputed: lite
-test-browser test-layout: build-book
+test-browser test-layout test-student: build-book
 endif
 
 # The in-browser version (JupyterLite + Pyodide 0.27.7, offline) in $(HTML)/lite, from the chapter
@@ -92,7 +92,7 @@ book-student: $(STAMP) vendor
 # live copy is built, and the checks of the static pages, the student and print editions and the
 # stored results take the other place as it frees. --output-sync keeps each report in one piece.
 test: $(STAMP)
-	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 test-book-checks test-notebooks test-unit test-oldest
+	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 build-book test-book-checks test-notebooks test-unit test-oldest
 
 test-unit: $(STAMP)
 	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
@@ -116,7 +116,8 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 test-oldest: $(OLDEST_STAMP)
 	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
-	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
+	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py \
+	    --ignore=tests/book/test_course_kit_figures.py
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Any
 from pathlib import Path
@@ -59,7 +59,26 @@ from .figures.detection import detection_probability_figure, indicator_spread_fi
 from .figures.forensics import fingerprint_figure, friction_bound_figure, friction_stability_figure
 from .figures.friction import friction_arms_figure, friction_power_figure, sliding_velocity_figure
 from .figures.modes import modes_vs_bearing_stiffness_figure
-from .figures.scorecard import identification_figure
+from .figures.scorecard import damping_assumption_figure, identification_figure, paper_vs_ours_figure
+from .figures.sweep import convergence_check_figure, floquet_multipliers_figure, order_plot_figure, \
+    stability_chart_figure
+from .figures.cracked_tooth import crack_indicator_figure, cracked_mesh_stiffness_figure, pair_stiffness_figure, \
+    revolution_signal_figure, sideband_figure
+from .figures.detection import processing_figure, real_gear_spectrum_figure
+from .figures.response import periodic_check_figure, transient_figure
+from .figures.stiffness_models import stiffness_models_figure
+from .model.design import gear_pair_from_design
+from .model.manufacturing import manufacturing_errors, no_errors
+from .model.mesh import static_mesh_load
+from .solvers.error_response import error_steady_state
+from .solvers.periodic import SteadyState, floquet_multipliers, periodic_steady_state
+from .solvers.revolution import revolution_steady_state
+from .studies.comparison import damping_study
+from .studies.cracked_tooth import CrackedMesh, crack_depth_sweep, cracked_mesh
+from .studies.detection import noise_levels
+from .studies.scorecard import score_rows
+from .studies.stiffness_models import book_pair, stiffness_model_comparison
+from .studies.sweep import resonance_speeds, speed_sweep, stability_map
 from .figures.friction import friction_force_torque_figure
 from .figures.geometry import meshing_schematic
 from .figures.model import six_dof_schematic
@@ -70,7 +89,7 @@ from .figures.stiffness import mesh_stiffness_figure
 __all__ = [
     "PaperFigure", "PAPER_FIGURE_SET", "ChapterFigure", "CHAPTER_FIGURE_SET", "FORMATS", "LAYOUTS", "PNG_DPI",
     "SLIDE_SIZE_IN", "draw_paper_figure", "draw_chapter_figure", "save_figure", "write_paper_figures",
-    "write_chapter_figures", "KIT_CHAPTERS", "DETECTION_MU0",
+    "write_chapter_figures", "KIT_CHAPTERS", "DETECTION_MU0", "YOUR_GEAR_PAIR",
 ]
 
 #: Layouts of the course kit: the book's column, or a 16:9 slide.
@@ -137,6 +156,38 @@ class _Studies:
     def detection(self) -> DetectionStudy:  # book/crack_detection.ipynb
         depths = np.linspace(0.2e-3, 0.95 * max_crack_depth(self.p), 18)
         return detection_study(self.p, depths, DETECTION_MU0, settings=DetectionSettings())
+
+    @cached_property
+    def steady(self) -> SteadyState:
+        """The steady state of the parameters (with their friction), the chapters' ``ss``."""
+        return periodic_steady_state(self.p)
+
+    @cached_property
+    def transient_run(self) -> TimeResponse:  # book/time_response.ipynb: 30 ms from equilibrium
+        return simulate(self.p, t_end=0.03, method="LSODA", rtol=1e-8, samples_per_period=64)
+
+    @cached_property
+    def cracked_pair(self) -> tuple[CrackedMesh, CrackedMesh]:  # book/cracked_tooth.ipynb
+        """The healthy mesh and the mesh with a crack of half the model's limit."""
+        return cracked_mesh(self.p, 0.0), cracked_mesh(self.p, 0.5 * max_crack_depth(self.p))
+
+    @cached_property
+    def cracked_revolutions(self) -> tuple[Any, Any]:  # book/cracked_tooth.ipynb
+        healthy, cracked = self.cracked_pair
+        return revolution_steady_state(healthy.mesh), revolution_steady_state(cracked.mesh)
+
+    @cached_property
+    def example_signals(self) -> list[Any]:  # book/crack_detection.ipynb
+        """The pinion's Y over one revolution: a 1 mm crack on a perfect gear, an as-made gear
+        without and with it, and with a 1.8 mm crack (the processing figure's)."""
+        p, settings = self.p, DetectionSettings()
+        one_gear = manufacturing_errors(p, settings.grade, 1, seed=7)
+        solve = dict(n_revolutions=1, outputs=("y_p",), samples_per_period=settings.samples_per_period)
+        runs = [error_steady_state(cracked_mesh(p, 1.0e-3).mesh, no_errors(p), **solve),
+                error_steady_state(cracked_mesh(p, 0.0).mesh, one_gear, **solve),
+                error_steady_state(cracked_mesh(p, 1.0e-3).mesh, one_gear, **solve),
+                error_steady_state(cracked_mesh(p, 1.8e-3).mesh, one_gear, **solve)]
+        return [r.averages["y_p"][0] for r in runs]
 
     @property
     def detection_mu_index(self) -> int:
@@ -289,6 +340,116 @@ def _pod_curves(s: _Studies) -> Figure:  # book/crack_detection.ipynb
     return pod_curve_figure(s.detection, mu_indices=(0, s.detection_mu_index, len(DETECTION_MU0) - 1))
 
 
+def _convergence(s: _Studies) -> Figure:  # book/beyond.ipynb: 72 mesh periods from equilibrium
+    run = simulate(s.p, t_end=72 * gear_geometry(s.p).mesh_period, method="LSODA", rtol=1e-9,
+                   samples_per_period=64)
+    return convergence_check_figure(periodic_steady_state(s.p, samples_per_period=64), run, dof="y_p")
+
+
+def _multipliers(s: _Studies) -> Figure:  # book/beyond.ipynb: light damping, 4550 rpm
+    n_unstable = 4550.0
+    light = s.p.replace(zeta_mesh=0.0, zeta_bearing=0.002, n_p_rpm=n_unstable)
+    return floquet_multipliers_figure({
+        f"Table 1, {s.p.n_p_rpm:.0f} rpm": s.steady,
+        f"$\\zeta_m$ = 0, $\\zeta_b$ = 0.002, {n_unstable:.0f} rpm": floquet_multipliers(light)})
+
+
+def _orders(s: _Studies) -> Figure:  # book/beyond.ipynb
+    sweep = speed_sweep(s.p, np.linspace(200.0, 3000.0, 300), orders=3)
+    return order_plot_figure(sweep, resonance_speeds(s.p, orders=3), operating_rpm=s.p.n_p_rpm)
+
+
+def _stability_chart(s: _Studies) -> Figure:  # book/beyond.ipynb
+    p_map = s.p.replace(zeta_bearing=0.002)
+    smap = stability_map(p_map, np.linspace(4000.0, 5000.0, 61), "zeta_mesh", np.linspace(0.0, 0.006, 13))
+    n_principal = 2.0 * resonance_speeds(p_map.replace(zeta_mesh=0.0), orders=1)[1][-1]
+    return stability_chart_figure(smap, speed_lines={r"$f_{mesh} = 2 f_n$": n_principal})
+
+
+def _pair_stiffness(s: _Studies) -> Figure:  # book/cracked_tooth.ipynb
+    q_max = max_crack_depth(s.p)
+    return pair_stiffness_figure([cracked_mesh(s.p, q) for q in (0.0, 0.25 * q_max, 0.5 * q_max, 0.75 * q_max)])
+
+
+def _cracked_mesh_stiffness(s: _Studies) -> Figure:  # book/cracked_tooth.ipynb
+    return cracked_mesh_stiffness_figure(*s.cracked_pair)
+
+
+def _revolution_signal(s: _Studies) -> Figure:  # book/cracked_tooth.ipynb
+    return revolution_signal_figure(*s.cracked_revolutions)
+
+
+def _sidebands(s: _Studies) -> Figure:  # book/cracked_tooth.ipynb
+    return sideband_figure(*s.cracked_revolutions)
+
+
+def _crack_indicators(s: _Studies) -> Figure:  # book/cracked_tooth.ipynb
+    depths = np.linspace(0.0, 0.95 * max_crack_depth(s.p), 20)
+    return crack_indicator_figure(crack_depth_sweep(s.p, depths, mu0=[0.0, s.p.mu0]))
+
+
+def _real_gear_spectrum(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    return real_gear_spectrum_figure(*s.example_signals[:3], s.p.z_p, gear_geometry(s.p).pinion_shaft_hz)
+
+
+def _processing(s: _Studies) -> Figure:  # book/crack_detection.ipynb
+    settings = DetectionSettings()
+    sigma = noise_levels(s.p, settings, ("y_p",))["y_p"]
+    rng = np.random.default_rng(11)
+    on_average = sigma / np.sqrt(settings.n_revolutions)
+    noisy = [x + rng.normal(0.0, on_average, x.size) for x in (s.example_signals[1], s.example_signals[3])]
+    return processing_figure(*noisy, s.p.z_p)
+
+
+def _friction_power_static(s: _Studies) -> Figure:  # book/equations.ipynb
+    return friction_power_figure(s.p, n_periods=2.0, mesh_force=static_mesh_load(s.p))
+
+
+def _damping(s: _Studies) -> Figure:  # book/gaps.ipynb
+    return damping_assumption_figure(damping_study(s.p, np.linspace(0.02, 0.2, 10)))
+
+
+def _paper_vs_ours(s: _Studies) -> Figure:  # book/scorecard.ipynb
+    return paper_vs_ours_figure(score_rows(s.p))
+
+
+def _stiffness_models(s: _Studies) -> Figure:  # book/stiffness_models.ipynb
+    return stiffness_models_figure(stiffness_model_comparison(replace(book_pair(), params=s.p)))
+
+
+def _transient(s: _Studies) -> Figure:  # book/time_response.ipynb
+    return transient_figure(s.transient_run, s.steady)
+
+
+def _periodic_check(s: _Studies) -> Figure:  # book/time_response.ipynb
+    return periodic_check_figure(s.transient_run, s.steady, n_periods=2)
+
+
+#: The pair of the chapter "Your gear pair" (book/your_gear_pair.ipynb), the arguments of
+#: ``gear_pair_from_design``: the kit draws the chapter's own design, whatever its parameters.
+YOUR_GEAR_PAIR: dict[str, Any] = {"z_pinion": 19, "z_gear": 48, "module": 3.2e-3, "face_width": 16e-3,
+                                  "pinion_rpm": 1500, "pinion_torque": 100, "mu0": 0.1}
+
+
+def _your_pair() -> Any:
+    d = YOUR_GEAR_PAIR
+    return gear_pair_from_design(d["z_pinion"], d["z_gear"], module=d["module"], face_width=d["face_width"],
+                                 pinion_rpm=d["pinion_rpm"], pinion_torque=d["pinion_torque"], mu0=d["mu0"])
+
+
+def _your_pair_harmonics(s: _Studies) -> Figure:  # book/your_gear_pair.ipynb
+    design = _your_pair()
+    return harmonic_bars_figure(periodic_steady_state(design.params.replace(mu0=0.0)),
+                                periodic_steady_state(design.params))
+
+
+def _your_pair_stiffness(s: _Studies) -> Figure:  # book/your_gear_pair.ipynb
+    design = _your_pair()
+    q_max = max_crack_depth(design.params, design.tooth)
+    return pair_stiffness_figure([cracked_mesh(design.params, q, tooth=design.tooth)
+                                  for q in (0.0, 0.25 * q_max, 0.5 * q_max, 0.75 * q_max)])
+
+
 @dataclass(frozen=True)
 class ChapterFigure:
     """One of a chapter's own figures (not the paper's): its chapter, a file-name slug, the builder."""
@@ -303,24 +464,42 @@ class ChapterFigure:
         return f"{self.chapter}_{self.slug}"
 
 
-#: The chapters' own figures the course kit draws, chapter by chapter in the book's order. The
-#: chapters' other figures are the paper's (:data:`PAPER_FIGURE_SET`) or not yet here: those of
-#: time response, beyond, gaps (the damping study), the scorecard, the cracked tooth, your gear pair
-#: and stiffness models, and the detection chapter's two example signals (``tests/test_cli.py``
-#: lists them, so that a chapter's new figure is either added or listed).
+#: The chapters' own figures, chapter by chapter in the book's order: with :data:`PAPER_FIGURE_SET`,
+#: every figure of every chapter (``tests/test_cli.py`` checks each figure a chapter calls against
+#: the two sets, ``tests/book/test_course_kit_figures.py`` each drawing against the chapter's). The
+#: widgets' figures are not here: they are these figures at other slider values.
 CHAPTER_FIGURE_SET: tuple[ChapterFigure, ...] = (
     ChapterFigure("friction", "friction_arms", _friction_arms),
     ChapterFigure("friction", "sliding_velocity", _sliding_velocity),
     ChapterFigure("friction", "friction_power", _friction_power),
+    ChapterFigure("equations", "friction_power_static_load", _friction_power_static),
     ChapterFigure("linear_modes", "modes_vs_bearing_stiffness", _bearing_scan),
+    ChapterFigure("time_response", "transient", _transient),
+    ChapterFigure("time_response", "periodic_check", _periodic_check),
+    ChapterFigure("beyond", "convergence_check", _convergence),
+    ChapterFigure("beyond", "floquet_multipliers", _multipliers),
+    ChapterFigure("beyond", "order_plot", _orders),
+    ChapterFigure("beyond", "stability_chart", _stability_chart),
     ChapterFigure("gaps", "identification", _identification),
-    ChapterFigure("forensics", "friction_bound", _bound),
-    ChapterFigure("forensics", "friction_stability", _stability),
-    ChapterFigure("forensics", "fingerprint", _fingerprint),
+    ChapterFigure("gaps", "damping_assumption", _damping),
+    ChapterFigure("scorecard", "paper_vs_ours", _paper_vs_ours),
+    ChapterFigure("your_gear_pair", "harmonic_amplitudes", _your_pair_harmonics),
+    ChapterFigure("your_gear_pair", "pair_stiffness", _your_pair_stiffness),
+    ChapterFigure("cracked_tooth", "pair_stiffness", _pair_stiffness),
+    ChapterFigure("cracked_tooth", "cracked_mesh_stiffness", _cracked_mesh_stiffness),
+    ChapterFigure("cracked_tooth", "revolution_signal", _revolution_signal),
+    ChapterFigure("cracked_tooth", "sidebands", _sidebands),
+    ChapterFigure("cracked_tooth", "crack_indicators", _crack_indicators),
+    ChapterFigure("stiffness_models", "stiffness_models", _stiffness_models),
+    ChapterFigure("crack_detection", "real_gear_spectrum", _real_gear_spectrum),
+    ChapterFigure("crack_detection", "processing", _processing),
     ChapterFigure("crack_detection", "detection_probability", _detection_probability),
     ChapterFigure("crack_detection", "indicator_spread", _indicator_spread),
     ChapterFigure("crack_detection", "smallest_detectable", _smallest_detectable),
     ChapterFigure("crack_detection", "pod_curves", _pod_curves),
+    ChapterFigure("forensics", "friction_bound", _bound),
+    ChapterFigure("forensics", "friction_stability", _stability),
+    ChapterFigure("forensics", "fingerprint", _fingerprint),
 )
 #: The chapters :data:`CHAPTER_FIGURE_SET` draws figures of, in the book's order.
 KIT_CHAPTERS: tuple[str, ...] = tuple(dict.fromkeys(f.chapter for f in CHAPTER_FIGURE_SET))

@@ -331,26 +331,9 @@ def test_figures_command_writes_a_chapters_own_figures_for_slides(tmp_path):
     assert "crack_detection" in bad.stderr and "Traceback" not in bad.stderr
 
 
-#: The chapters' figure calls the course kit does not draw yet (CHAPTER_FIGURE_SET says so):
-#: chapter -> figure functions. A chapter's new figure must be added to the kit or listed here.
-NOT_IN_THE_KIT = {
-    "beyond": {"convergence_check_figure", "floquet_multipliers_figure", "order_plot_figure",
-               "stability_chart_figure"},
-    "crack_detection": {"real_gear_spectrum_figure", "processing_figure"},
-    "cracked_tooth": {"crack_indicator_figure", "cracked_mesh_stiffness_figure", "pair_stiffness_figure",
-                      "revolution_signal_figure", "sideband_figure"},
-    "equations": {"friction_power_figure"},
-    "gaps": {"damping_assumption_figure"},
-    "scorecard": {"paper_vs_ours_figure"},
-    "stiffness_models": {"stiffness_models_figure"},
-    "time_response": {"periodic_check_figure", "transient_figure"},
-    "your_gear_pair": {"harmonic_bars_figure", "pair_stiffness_figure"},
-}
-
-
-def test_every_chapter_figure_is_in_the_course_kit_or_listed():
-    """Each figure function a chapter calls draws one of the paper's figures of that chapter, one of
-    the kit's chapter figures, or is listed in NOT_IN_THE_KIT."""
+def test_every_chapter_figure_is_in_the_course_kit():
+    """Each figure function a chapter calls is drawn by one of the kit's figures of that chapter (the
+    paper's or the chapter's own)."""
     import gearlib.figures
     from gearlib.course_kit import CHAPTER_FIGURE_SET, PAPER_FIGURE_SET
 
@@ -369,9 +352,7 @@ def test_every_chapter_figure_is_in_the_course_kit_or_listed():
         cells = json.loads(nb.read_text())["cells"]
         code = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
         called = set(re.findall(r"\b(\w+)\(", code)) & figure_functions
-        left = called - kit.get(nb.stem, set()) - NOT_IN_THE_KIT.get(nb.stem, set())
+        left = called - kit.get(nb.stem, set())
         if left:
             missing[nb.stem] = sorted(left)
-        stale = NOT_IN_THE_KIT.get(nb.stem, set()) & kit.get(nb.stem, set())
-        assert not stale, f"{nb.stem}: {sorted(stale)} are in the kit now; take them off NOT_IN_THE_KIT"
-    assert not missing, f"figures of the chapters that are neither in the course kit nor listed: {missing}"
+    assert not missing, f"figures of the chapters that the course kit does not draw: {missing}"

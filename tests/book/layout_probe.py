@@ -288,35 +288,40 @@ JS_MEASURE = r"""(opts) => {
 def open_page(browser, docname: str, width: int, height: int = HEIGHT):
     """A fresh context and page at this viewport, the network blocked, the page loaded and settled.
 
-    Returns (context, page, blocked URLs). The caller closes the context.
+    Returns (context, page, troubles): ``troubles`` lists the URLs blocked (``"blocked"``), the
+    script errors (``"errors"``) and the local files asked for that do not exist (``"missing"``),
+    while the page is open. The caller closes the context.
     """
     context = browser.new_context(viewport={"width": width, "height": height}, device_scale_factor=1)
-    blocked: list[str] = []
+    troubles: dict[str, list] = {"blocked": [], "errors": [], "missing": []}
 
     def router(route):
         if route.request.url.startswith("file:"):
             return route.continue_()
-        blocked.append(route.request.url)
+        troubles["blocked"].append(route.request.url)
         return route.abort()
 
     context.route("**/*", router)
     page = context.new_page()
+    page.on("pageerror", lambda e: troubles["errors"].append(str(e)[:200]))
+    page.on("requestfailed", lambda r: r.url.startswith("file:") and troubles["missing"].append(r.url.rsplit("/", 3)[-3:]))
     page.goto((HTML_DIR / f"{docname}.html").resolve().as_uri(), wait_until="load")
     page.wait_for_function(JS_MATHJAX_READY, timeout=WAIT_MS)
     page.evaluate(JS_TYPESET)
     page.wait_for_function(JS_WIDGETS_AND_IMAGES_READY, timeout=WAIT_MS, polling=100)
     page.evaluate(JS_SETTLE)
-    return context, page, blocked
+    return context, page, troubles
 
 
 def measure_page(browser, docname: str, width: int) -> dict:
     """Everything :data:`JS_MEASURE` reads, for one page at one viewport width."""
-    context, page, blocked = open_page(browser, docname, width)
+    context, page, troubles = open_page(browser, docname, width)
     try:
         result = page.evaluate(JS_MEASURE, {"tolerance": TOLERANCE_PX})
     finally:
         context.close()
-    result["docname"], result["width"], result["blocked"] = docname, width, blocked
+    result["docname"], result["width"] = docname, width
+    result.update(troubles)
     for item in result["items"]:
         if "src" in item:
             item["dpi"] = png_dpi(item.pop("src"))

@@ -141,23 +141,11 @@ def test_the_scorecard_is_compact_on_a_phone_until_asked(browser):
         context.close()
 
 
-@pytest.mark.parametrize("docname", PAGES, ids=[d.rsplit("/", 1)[-1] for d in PAGES])
-def test_a_page_loads_without_a_script_error_or_a_missing_file(browser, docname):
+@pytest.mark.parametrize("measured", [c for c in CASES if c[1] == max(probe.WIDTHS)],
+                         ids=[i for c, i in zip(CASES, IDS) if c[1] == max(probe.WIDTHS)], indirect=True)
+def test_a_page_loads_without_a_script_error_or_a_missing_file(measured):
     """No script throws (a duplicate THEBE_JS_URL once did on every page, and the widget embedder on
     every widget, calling MathJax 2's Hub under MathJax 3) and every local file the page asks for
-    exists (the widget icon fonts were once asked for where they are not)."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    errors: list[str] = []
-    missing: list[str] = []
-    context.route("**/*", lambda r: r.continue_() if r.request.url.startswith("file:") else r.abort())
-    page = context.new_page()
-    page.on("pageerror", lambda e: errors.append(str(e)[:200]))
-    page.on("requestfailed", lambda r: r.url.startswith("file:") and missing.append(r.url.rsplit("/", 3)[-3:]))
-    try:
-        page.goto((probe.HTML_DIR / f"{docname}.html").resolve().as_uri(), wait_until="load")
-        page.wait_for_function(probe.JS_MATHJAX_READY, timeout=probe.WAIT_MS)
-        page.wait_for_function(probe.JS_WIDGETS_AND_IMAGES_READY, timeout=probe.WAIT_MS, polling=100)
-        page.wait_for_timeout(500)
-    finally:
-        context.close()
-    assert errors == [] and missing == [], (errors, missing)
+    exists (the widget icon fonts were once asked for where they are not), while the page loads,
+    typesets and is measured at the laptop's width (the measurement's page load)."""
+    assert measured["errors"] == [] and measured["missing"] == [], (measured["errors"], measured["missing"])
