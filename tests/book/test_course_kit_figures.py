@@ -85,9 +85,10 @@ def test_the_kit_draws_the_figure_the_chapter_shows(stem, studies):
         plt.close(fig)
     a, b = _pixels(stored), _pixels(drawn)
     assert a.shape == b.shape, f"{stem}: {b.shape} drawn, {a.shape} in the chapter"
-    # the same drawing: at most a few anti-aliased pixels apart (none on the same machine and stack)
+    # the same drawing: at most a few dozen anti-aliased pixels apart (none on the same machine and
+    # stack; 20 instead of 24 friction coefficients in the bound moves 0.035 % of its pixels)
     differ = np.mean(np.abs(a - b).max(axis=2) > 24)
-    assert differ < 1e-3, f"{stem}: {100 * differ:.2f} % of the pixels differ from the chapter's figure"
+    assert differ < 1e-4, f"{stem}: {100 * differ:.2f} % of the pixels differ from the chapter's figure"
 
 
 @pytest.mark.parametrize("stem", sorted(GLUED))
