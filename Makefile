@@ -94,8 +94,10 @@ book-student: $(STAMP) vendor
 test: $(STAMP)
 	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 build-book test-book-checks test-notebooks test-unit test-oldest
 
+# tests/book is named: pyproject's norecursedirs keeps pytest out of every folder called book (the
+# chapters), tests/book too; its checks of the built pages and the live copy run in their own targets.
 test-unit: $(STAMP)
-	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
+	$(PY) -m pytest -q tests tests/book --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
 	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
 
@@ -116,8 +118,7 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 test-oldest: $(OLDEST_STAMP)
 	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
-	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py \
-	    --ignore=tests/book/test_course_kit_figures.py
+	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with

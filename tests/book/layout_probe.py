@@ -313,11 +313,29 @@ def open_page(browser, docname: str, width: int, height: int = HEIGHT):
     return context, page, troubles
 
 
+#: A projector's screen (px): the laptop's page is resized to it after its measurement.
+PROJECTOR = (1024, 768)
+JS_FIGURES_ON_A_PROJECTOR = """() => [...document.querySelectorAll('article.bd-article figure')].map(f => {
+  const img = f.querySelector('img');
+  if (!img) return null;
+  const r = f.getBoundingClientRect();
+  const link = img.closest('a.figure-full-size');
+  return {alt: (img.alt || '').slice(0, 60), height: r.height,
+          link: link ? link.href : null, src: img.src, natural: [img.naturalWidth, img.naturalHeight]};
+}).filter(x => x)"""
+
+
 def measure_page(browser, docname: str, width: int) -> dict:
-    """Everything :data:`JS_MEASURE` reads, for one page at one viewport width."""
+    """Everything :data:`JS_MEASURE` reads, for one page at one viewport width; at the widest of
+    :data:`WIDTHS` also the figures on a projector (``"projector"``: the page resized to
+    :data:`PROJECTOR` and settled, not loaded again)."""
     context, page, troubles = open_page(browser, docname, width)
     try:
         result = page.evaluate(JS_MEASURE, {"tolerance": TOLERANCE_PX})
+        if width == max(WIDTHS):
+            page.set_viewport_size({"width": PROJECTOR[0], "height": PROJECTOR[1]})
+            page.evaluate(JS_SETTLE)
+            result["projector"] = page.evaluate(JS_FIGURES_ON_A_PROJECTOR)
     finally:
         context.close()
     result["docname"], result["width"] = docname, width

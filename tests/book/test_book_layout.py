@@ -91,27 +91,16 @@ def test_figure_text_at_least_body_text(measured):
 
 
 # --- a projector (1024 x 768) -------------------------------------------------------------------
-PROJECTOR = (1024, 768)
-JS_FIGURES_ON_A_PROJECTOR = """() => [...document.querySelectorAll('article.bd-article figure')].map(f => {
-  const img = f.querySelector('img');
-  if (!img) return null;
-  const r = f.getBoundingClientRect();
-  const link = img.closest('a.figure-full-size');
-  return {alt: (img.alt || '').slice(0, 60), height: r.height,
-          link: link ? link.href : null, src: img.src, natural: [img.naturalWidth, img.naturalHeight]};
-}).filter(x => x)"""
+WIDEST = [(c, i) for c, i in zip(CASES, IDS) if c[1] == max(probe.WIDTHS)]
 
 
-@pytest.mark.parametrize("docname", PAGES, ids=[d.rsplit("/", 1)[-1] for d in PAGES])
-def test_every_figure_fits_a_projector_screen_or_opens_full_size(browser, docname):
+@pytest.mark.parametrize("measured", [c for c, _ in WIDEST], ids=[i for _, i in WIDEST], indirect=True)
+def test_every_figure_fits_a_projector_screen_or_opens_full_size(measured):
     """On a 1024 x 768 projector a figure and its caption fit one screen, or a click on the figure
     opens it full size (its image alone, which the browser fits to the screen)."""
-    context, page, _ = probe.open_page(browser, docname, *PROJECTOR)
-    try:
-        figures = page.evaluate(JS_FIGURES_ON_A_PROJECTOR)
-    finally:
-        context.close()
-    bad = [f for f in figures if f["height"] > PROJECTOR[1] and f["link"] != f["src"]]
+    figures = measured["projector"]
+    height = probe.PROJECTOR[1]
+    bad = [f for f in figures if f["height"] > height and f["link"] != f["src"]]
     assert not bad, [(f["alt"], round(f["height"])) for f in bad]
     assert all(f["link"] == f["src"] for f in figures), "every figure opens full size"
 
@@ -141,8 +130,7 @@ def test_the_scorecard_is_compact_on_a_phone_until_asked(browser):
         context.close()
 
 
-@pytest.mark.parametrize("measured", [c for c in CASES if c[1] == max(probe.WIDTHS)],
-                         ids=[i for c, i in zip(CASES, IDS) if c[1] == max(probe.WIDTHS)], indirect=True)
+@pytest.mark.parametrize("measured", [c for c, _ in WIDEST], ids=[i for _, i in WIDEST], indirect=True)
 def test_a_page_loads_without_a_script_error_or_a_missing_file(measured):
     """No script throws (a duplicate THEBE_JS_URL once did on every page, and the widget embedder on
     every widget, calling MathJax 2's Hub under MathJax 3) and every local file the page asks for

@@ -70,17 +70,29 @@ def studies():
 
 
 @pytest.mark.parametrize("stem", sorted(GLUED))
-def test_the_kit_draws_the_figure_the_chapter_shows(stem, studies):
+def test_the_kit_draws_the_figure_the_chapter_shows_and_its_slide(stem, studies):
+    """The kit's figure is the chapter's (the same pixels); laid out for a slide it keeps the same
+    panels with the same curves, side by side on 16:9, each axis labelled. One drawing serves both:
+    the slide is the book figure re-laid."""
     import matplotlib.pyplot as plt
     from IPython.core.pylabtools import print_figure
 
-    from gearlib.course_kit import CHAPTER_FIGURE_SET
+    from gearlib.course_kit import CHAPTER_FIGURE_SET, SLIDE_SIZE_IN, _panels, _slide_layout
 
     entry = next(f for f in CHAPTER_FIGURE_SET if f.stem == stem)
     stored = _glued(entry.chapter)[GLUED[stem]]
     fig = entry.builder(studies)
     try:
         drawn = print_figure(fig, "retina", bbox_inches="tight", base64=False)
+        curves = [len(ax.get_lines()) for ax in _panels(fig)]
+        _slide_layout(fig)
+        fig.canvas.draw()
+        assert tuple(fig.get_size_inches()) == pytest.approx(SLIDE_SIZE_IN)
+        panels = _panels(fig)
+        assert [len(ax.get_lines()) for ax in panels] == curves
+        assert all(ax.get_xlabel() for ax in panels), stem
+        boxes = [ax.get_position() for ax in panels]
+        assert all(b.width > 0.1 and b.height > 0.1 for b in boxes), (stem, boxes)  # none squeezed away
     finally:
         plt.close(fig)
     a, b = _pixels(stored), _pixels(drawn)
@@ -88,27 +100,4 @@ def test_the_kit_draws_the_figure_the_chapter_shows(stem, studies):
     # the same drawing: at most a few dozen anti-aliased pixels apart (none on the same machine and
     # stack; 20 instead of 24 friction coefficients in the bound moves 0.035 % of its pixels)
     differ = np.mean(np.abs(a - b).max(axis=2) > 24)
-    assert differ < 1e-4, f"{stem}: {100 * differ:.2f} % of the pixels differ from the chapter's figure"
-
-
-@pytest.mark.parametrize("stem", sorted(GLUED))
-def test_the_kits_slide_is_the_figure_on_16_9(stem, studies):
-    """For a slide, the same panels with the same curves, side by side on 16:9, each axis labelled."""
-    import matplotlib.pyplot as plt
-
-    from gearlib.course_kit import CHAPTER_FIGURE_SET, SLIDE_SIZE_IN, _panels, _slide_layout
-
-    entry = next(f for f in CHAPTER_FIGURE_SET if f.stem == stem)
-    book, slide = entry.builder(studies), entry.builder(studies)
-    try:
-        _slide_layout(slide)
-        slide.canvas.draw()
-        assert tuple(slide.get_size_inches()) == pytest.approx(SLIDE_SIZE_IN)
-        panels = _panels(slide)
-        assert [len(ax.get_lines()) for ax in panels] == [len(ax.get_lines()) for ax in _panels(book)]
-        assert all(ax.get_xlabel() for ax in panels), stem
-        boxes = [ax.get_position() for ax in panels]
-        assert all(b.width > 0.1 and b.height > 0.1 for b in boxes), (stem, boxes)  # none squeezed away
-    finally:
-        plt.close(book)
-        plt.close(slide)
+    assert differ < 1e-4, f"{stem}: {100 * differ:.3f} % of the pixels differ from the chapter's figure"
