@@ -211,6 +211,24 @@ def build_pyodide_dist(pyodide_dir: Path) -> dict:
 
 
 
+#: Every chapter downloads the gearlib wheel and so every stored result: a bound on them all (MB;
+#: 12.8 MB at the last change) and on one (4.0 MB, the detection study). A cracked-tooth depth sweep
+#: once stored 26 MB of revolution responses.
+STORED_LIMIT_MB = 16.0
+STORED_ONE_LIMIT_MB = 5.0
+
+
+def check_stored_size(stored: list[Path]) -> None:
+    """Refuse stored results larger than :data:`STORED_LIMIT_MB` in all or one larger than
+    :data:`STORED_ONE_LIMIT_MB`, naming the largest: compute such a result in the browser instead."""
+    sizes = sorted(((f.stat().st_size / 1e6, f.stem) for f in stored), reverse=True)
+    total = sum(mb for mb, _ in sizes)
+    if sizes and (total > STORED_LIMIT_MB or sizes[0][0] > STORED_ONE_LIMIT_MB):
+        largest = ", ".join(f"{name} {mb:.1f} MB" for mb, name in sizes[:3])
+        raise LiteBuildError(f"the stored results are {total:.1f} MB (at most {STORED_LIMIT_MB:g} MB, "
+                             f"{STORED_ONE_LIMIT_MB:g} MB for one), every chapter downloads them; largest: {largest}")
+
+
 def build_gearlib_wheel(out: Path, precomputed: list[Path] = ()) -> Path:
     """A gearlib wheel from a copy of this checkout (building in place would leave build/ behind),
     with the ``precomputed`` result files in its ``gearlib/_precomputed`` (gearlib.precomputed)."""
@@ -327,6 +345,7 @@ def main(argv: list[str] | None = None) -> int:
         raise LiteBuildError(f"no precomputed results in {args.precomputed}: the book build records them "
                              "(`make build-book`)")
     log(f"precomputed results for the live copy: {', '.join(f.stem for f in stored)}")
+    check_stored_size(stored)
     views = sorted(args.views.glob("*.ipynb"))
     if not views:
         raise LiteBuildError(f"no chapter views in {args.views}: run `make views` first")
