@@ -52,17 +52,19 @@ def imports_table(browser, base) -> None:
 
 
 def cells_table(rows) -> None:
-    """Each chapter's cells: the first (its imports), all cells together and the slowest three."""
-    print("| chapter | first cell: imports (s) | all cells (s) | slowest cells (s) |")
+    """Each chapter's cells: its imports (the cell that starts with ``%matplotlib``, package loading
+    included), all cells together and the slowest three others."""
+    print("| chapter | imports cell (s) | all cells (s) | slowest other cells (s) |")
     print("|---|---|---|---|")
     for chapter, r, _ in rows:
         times = r.get("cell_times") or []
-        if not times:
+        imports = [t for t in times if t[1].startswith("%matplotlib")][:1]
+        if not times or not imports:
             print(f"| {chapter} | - | - | - |")
             continue
-        slow = sorted(times[1:], key=lambda t: -t[2])[:3]
+        slow = sorted((t for t in times if t is not imports[0]), key=lambda t: -t[2])[:3]
         slowest = "; ".join(f"[{i}] `{first[:40]}` {dt:.1f}" for i, first, dt in slow)
-        print(f"| {chapter} | {times[0][2]:.1f} | {sum(t[2] for t in times):.1f} | {slowest} |")
+        print(f"| {chapter} | {imports[0][2]:.1f} | {sum(t[2] for t in times):.1f} | {slowest} |")
 
 
 def main(chapters: list[str], warm: bool = False, imports: bool = False) -> None:

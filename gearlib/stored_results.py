@@ -8,9 +8,11 @@ A chapter that runs live in the browser (Pyodide) calls its slowest studies thro
 Natively this is exactly ``reconstruction_search(p)``. When the book is built, the environment
 variable :data:`RECORD_ENV` names a directory, and each call also writes its result there, tagged
 with the call (the function's name, the exact text of its arguments and gearlib's version). The live
-copy's gearlib wheel carries those files in ``gearlib._precomputed``, and in the browser a call
-whose tag matches loads the stored result instead of computing it. A call with other arguments (a
-reader who changes a parameter) has another tag and is computed, as natively.
+copy serves those files beside its pages, and its gearlib wheel carries only their index
+(``gearlib._precomputed/index.json``: the site folder and the keys), so that a chapter downloads
+the results it loads and no other. In the browser a call whose tag matches loads the stored result
+(one synchronous request from the kernel's worker) instead of computing it. A call with other
+arguments (a reader who changes a parameter) has another tag and is computed, as natively.
 
 The stored results are produced by the same code as the wheel, in the same build, and a test of the
 built site recomputes every one of them natively and compares (``tests/book/test_precomputed_data.py``).
@@ -19,6 +21,7 @@ built site recomputes every one of them natively and compares (``tests/book/test
 from __future__ import annotations
 
 import hashlib
+import json
 import math
 import os
 import pickle
@@ -32,13 +35,13 @@ from typing import Any, TypeVar
 
 import numpy as np
 
-__all__ = ["precomputed", "RECORD_ENV", "DATA_PACKAGE", "call_tag", "stored_result", "same_result"]
+__all__ = ["precomputed", "RECORD_ENV", "DATA_PACKAGE", "INDEX_FILE", "call_tag", "stored_result", "same_result"]
 
 T = TypeVar("T")
 
 #: Environment variable naming the directory a build writes the results into.
 RECORD_ENV = "GEARLIB_PRECOMPUTE_RECORD"
-#: The package of the live copy's wheel that holds the results (empty in a source checkout).
+#: The package of the live copy's wheel that holds the results' index (empty in a source checkout).
 DATA_PACKAGE = "gearlib._precomputed"
 _KEY = re.compile(r"^[a-z0-9][a-z0-9-]*$")
 
@@ -79,13 +82,49 @@ def call_tag(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def stored_result(key: str, tag: str, source: Path | None = None) -> tuple[bool, Any]:
-    """``(True, result)`` if ``source`` (default: :data:`DATA_PACKAGE`) holds ``key`` with this tag,
-    else ``(False, None)``."""
+#: The index of the stored results in :data:`DATA_PACKAGE` (written by the live copy's build).
+INDEX_FILE = "index.json"
+
+
+def _site_root() -> str | None:
+    """The live site's root URL, from the kernel worker's own address (``<root>/extensions/...``)."""
+    import js  # Pyodide's bridge to the browser
+
+    href = str(js.location.href)
+    i = href.find("/extensions/")
+    return href[:i] if i >= 0 else None
+
+
+def _download(url: str) -> bytes | None:
+    """The bytes at ``url``, by a synchronous request (allowed in the kernel's worker), or None."""
+    from js import XMLHttpRequest
+
+    request = XMLHttpRequest.new()
+    request.open("GET", url, False)
+    request.responseType = "arraybuffer"
+    request.send(None)
+    return bytes(request.response.to_py()) if request.status == 200 else None
+
+
+def _stored_bytes(key: str, source: Path | None) -> bytes | None:
+    if source is not None:
+        path = source / f"{key}.pickle"
+        return path.read_bytes() if path.is_file() else None
     try:
-        where = source if source is not None else resources.files(DATA_PACKAGE)
-        data = (where / f"{key}.pickle").read_bytes()
+        index = json.loads((resources.files(DATA_PACKAGE) / INDEX_FILE).read_text())
     except (FileNotFoundError, ModuleNotFoundError, OSError):
+        return None
+    root = _site_root() if key in index.get("keys", ()) else None
+    return _download(f"{root}/{index['folder']}/{key}.pickle") if root else None
+
+
+def stored_result(key: str, tag: str, source: Path | None = None) -> tuple[bool, Any]:
+    """``(True, result)`` if the stored results hold ``key`` with this tag, else ``(False, None)``.
+
+    ``source``: a folder of ``<key>.pickle`` files; by default the live site's, through the index in
+    :data:`DATA_PACKAGE` (in a source checkout there is none: nothing is stored)."""
+    data = _stored_bytes(key, source)
+    if data is None:
         return False, None
     stored = pickle.loads(data)
     return (True, stored["result"]) if stored.get("tag") == tag else (False, None)

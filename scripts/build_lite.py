@@ -211,9 +211,12 @@ def build_pyodide_dist(pyodide_dir: Path) -> dict:
 
 
 
-#: Every chapter downloads the gearlib wheel and so every stored result: a bound on them all (MB;
-#: 12.8 MB at the last change) and on one (4.0 MB, the detection study). A cracked-tooth depth sweep
-#: once stored 26 MB of revolution responses.
+#: The site's folder of the stored results (gearlib.precomputed), beside static/pyodide; the wheel
+#: carries its name and the keys (gearlib._precomputed/index.json) and a chapter downloads the
+#: results it loads.
+STORED_FOLDER = "static/gearlib-stored"
+#: A bound on the stored results (MB; 12.8 MB at the last change), all of them and one (4.0 MB, the
+#: detection study): a cracked-tooth depth sweep once stored 26 MB of revolution responses.
 STORED_LIMIT_MB = 16.0
 STORED_ONE_LIMIT_MB = 5.0
 
@@ -231,7 +234,8 @@ def check_stored_size(stored: list[Path]) -> None:
 
 def build_gearlib_wheel(out: Path, precomputed: list[Path] = ()) -> Path:
     """A gearlib wheel from a copy of this checkout (building in place would leave build/ behind),
-    with the ``precomputed`` result files in its ``gearlib/_precomputed`` (gearlib.precomputed)."""
+    with the index of the ``precomputed`` result files in its ``gearlib/_precomputed/index.json``
+    (the files themselves are served from :data:`STORED_FOLDER`)."""
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "src"
         src.mkdir()
@@ -241,8 +245,8 @@ def build_gearlib_wheel(out: Path, precomputed: list[Path] = ()) -> Path:
                                 ignore=shutil.ignore_patterns("__pycache__", "*.pickle"))
             else:
                 shutil.copy2(ROOT / item, src / item)
-        for f in precomputed:
-            shutil.copy2(f, src / "gearlib" / "_precomputed" / f.name)
+        index = {"folder": STORED_FOLDER, "keys": sorted(f.stem for f in precomputed)}
+        (src / "gearlib" / "_precomputed" / "index.json").write_text(json.dumps(index, indent=1) + "\n")
         env = dict(os.environ, SOURCE_DATE_EPOCH="315532800")  # reproducible zip timestamps
         run([PYTHON, "-m", "pip", "--disable-pip-version-check", "-q", "wheel", "--no-deps", "--no-build-isolation",
              "-w", out, src], env=env)
@@ -367,6 +371,9 @@ def main(argv: list[str] | None = None) -> int:
         run([PYTHON.parent / "jupyter", "lite", "build", "--lite-dir", lite, "--contents", Path(tmp) / "contents",
              "--output-dir", args.site], cwd=lite, stdout=subprocess.DEVNULL)
     install_run_queue(args.site)
+    (args.site / STORED_FOLDER).mkdir(parents=True)  # served beside the pages (jupyter lite copies no other)
+    for f in stored:
+        shutil.copy2(f, args.site / STORED_FOLDER / f.name)
     sizes = check_site(args.site)
     log(f"live site: {args.site} ({sizes['site'] / 1e6:.0f} MB, {sizes['packages']} packages, "
         f"{len(views)} chapters) in {time.perf_counter() - t0:.0f} s")

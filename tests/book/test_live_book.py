@@ -9,6 +9,7 @@ no cell may raise, the widget's figure must change, and no request may leave the
 
 from __future__ import annotations
 
+import json
 import os
 from pathlib import Path
 from urllib.parse import urlparse
@@ -71,6 +72,19 @@ def test_a_chapter_runs_live_and_its_slider_redraws(site, browser_page, chapter)
     # Only the chapter that derives loads SymPy: gearlib runs on its generated numeric model.
     loaded_sympy = [f for f in result["files"] if Path(f).name.startswith(("sympy-", "mpmath-"))]
     assert bool(loaded_sympy) == (chapter in DERIVING_CHAPTERS), (chapter, loaded_sympy)
+    # A chapter downloads the stored results it loads (gearlib.precomputed), and no other.
+    stored = {Path(f).stem for f in result["files"] if "/gearlib-stored/" in f and f.endswith(".pickle")}
+    if _loads_stored_results(chapter):
+        served = {p.stem for p in (HTML_DIR / "lite" / "static" / "gearlib-stored").glob("*.pickle")}
+        assert stored and stored <= served, (chapter, stored)
+    else:
+        assert stored == set(), (chapter, stored)
+
+
+def _loads_stored_results(chapter: str) -> bool:
+    """Whether a chapter's code calls ``precomputed(...)`` (its keys are often made in the call)."""
+    cells = json.loads((ROOT / "book" / chapter).read_text())["cells"]
+    return any("precomputed(" in "".join(c["source"]) for c in cells if c["cell_type"] == "code")
 
 
 def _held_back_while_starting(result):

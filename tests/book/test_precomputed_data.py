@@ -1,10 +1,12 @@
 """The results the live copy loads instead of recomputing (gearlib.stored_results) are the code's: each
-one stored in the built site's gearlib wheel is recomputed here natively, by the call it records, and
-compared. Needs the built site (``make book``); fails, never skips, without it."""
+one the built site serves (the folder and keys its gearlib wheel's index names) is recomputed here
+natively, by the call it records, and compared. Needs the built site (``make book``); fails, never
+skips, without it."""
 
 from __future__ import annotations
 
 import importlib
+import json
 import os
 import pickle
 import zipfile
@@ -12,18 +14,29 @@ from pathlib import Path
 
 import pytest
 
-from gearlib.stored_results import call_tag, same_result
+from gearlib.stored_results import INDEX_FILE, call_tag, same_result
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
 
 
-def _stored() -> dict[str, dict]:
+def _index() -> dict:
     wheels = sorted((HTML_DIR / "lite" / "static" / "pyodide").glob("gearlib-*.whl"))
     assert wheels, f"no gearlib wheel in {HTML_DIR / 'lite'}: run `make book`"
     with zipfile.ZipFile(wheels[-1]) as zf:
-        return {Path(n).stem: pickle.loads(zf.read(n)) for n in zf.namelist()
-                if n.startswith("gearlib/_precomputed/") and n.endswith(".pickle")}
+        names = zf.namelist()
+        assert not [n for n in names if n.endswith(".pickle")], "the wheel carries stored results again"
+        return json.loads(zf.read(f"gearlib/_precomputed/{INDEX_FILE}"))
+
+
+INDEX = _index()
+
+
+def _stored() -> dict[str, dict]:
+    folder = HTML_DIR / "lite" / INDEX["folder"]
+    served = sorted(p.stem for p in folder.glob("*.pickle"))
+    assert served == INDEX["keys"], f"{folder} serves {served}, the wheel's index names {INDEX['keys']}"
+    return {key: pickle.loads((folder / f"{key}.pickle").read_bytes()) for key in served}
 
 
 STORED = _stored()
