@@ -94,10 +94,9 @@ book-student: $(STAMP) vendor
 test: $(STAMP)
 	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 build-book test-book-checks test-notebooks test-unit test-oldest
 
-# tests/book is named: pyproject's norecursedirs keeps pytest out of every folder called book (the
-# chapters), tests/book too; its checks of the built pages and the live copy run in their own targets.
+# tests/book included (its checks of the built pages and of the live copy run in their own targets).
 test-unit: $(STAMP)
-	$(PY) -m pytest -q tests tests/book --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
+	$(PY) -m pytest -q tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
 	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
 	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
 
@@ -115,10 +114,10 @@ $(OLDEST_STAMP): pyproject.toml requirements/oldest.txt
 	$(OLDEST_VENV)/bin/python -m pip check
 	touch $@
 
+# gearlib's tests only: tests/book needs the book's stack (nbformat, the built pages) and draws
+# with the main stack's Matplotlib.
 test-oldest: $(OLDEST_STAMP)
-	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book/test_book_browser.py --ignore=tests/book/test_live_book.py \
-	    --ignore=tests/book/test_book_layout.py --ignore=tests/book/test_student_edition.py \
-	    --ignore=tests/book/test_precomputed_data.py --ignore=tests/book/test_print_edition.py
+	$(OLDEST_VENV)/bin/python -m pytest -q -p no:cacheprovider tests --ignore=tests/book
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
