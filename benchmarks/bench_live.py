@@ -17,9 +17,10 @@ reaches 127.0.0.1 only). ``--all``: every chapter of the book. Each chapter's ce
 imports, package loading included) and its slowest cells. ``--imports``: first the import probe,
 a notebook of one step a cell (NumPy, SciPy, Matplotlib, ipywidgets, gearlib, the model, the first
 draw, SymPy) run cell by cell in a fresh context, with the download of each step
-(``--imports-only``: the probe alone). Usage::
+(``--imports-only``: the probe alone). ``--retina``: what a 2x figure costs the browser to encode
+against a 1x one (``live.RETINA_PROBE``). Usage::
 
-    .venv/bin/python benchmarks/bench_live.py [--warm] [--imports | --imports-only] [--all | CHAPTER.ipynb ...]   # needs `make lite`
+    .venv/bin/python benchmarks/bench_live.py [--warm] [--imports | --imports-only | --retina] [--all | CHAPTER.ipynb ...]   # needs `make lite`
 """
 
 from __future__ import annotations
@@ -36,14 +37,14 @@ sys.path.insert(0, str(ROOT))
 from tests.book import live_driver as live  # noqa: E402
 
 
-def imports_table(browser, base) -> None:
+def imports_table(browser, base, steps=live.IMPORT_PROBE, title="where the first seconds go") -> None:
     """The import probe (``live.import_probe``) in a fresh context: where the first seconds go."""
     context = browser.new_context(viewport={"width": 1400, "height": 1000})
     context.route("**/*", lambda r: r.abort() if urlparse(r.request.url).hostname != "127.0.0.1"
                   else r.continue_())
-    r = live.import_probe(context.new_page(), base)
+    r = live.import_probe(context.new_page(), base, steps=steps)
     context.close()
-    print(f"# where the first seconds go (cold cache): kernel ready {r['t_kernel_idle_s']:.1f} s, "
+    print(f"# {title} (cold cache): kernel ready {r['t_kernel_idle_s']:.1f} s, "
           f"{r['bytes_to_kernel'] / 1e6:.1f} MB downloaded until then")
     print("| step | wall (s) | in the kernel (s) | downloaded (MB) |")
     print("|---|---|---|---|")
@@ -67,7 +68,7 @@ def cells_table(rows) -> None:
         print(f"| {chapter} | {imports[0][2]:.1f} | {sum(t[2] for t in times):.1f} | {slowest} |")
 
 
-def main(chapters: list[str], warm: bool = False, imports: bool = False) -> None:
+def main(chapters: list[str], warm: bool = False, imports: bool = False, retina: bool = False) -> None:
     from playwright.sync_api import sync_playwright
 
     html = ROOT / "_build" / "html"
@@ -79,6 +80,8 @@ def main(chapters: list[str], warm: bool = False, imports: bool = False) -> None
         browser = pw.chromium.launch(executable_path=live.CHROMIUM, args=live.CHROMIUM_ARGS)
         if imports:
             imports_table(browser, base)
+        if retina:
+            imports_table(browser, base, live.RETINA_PROBE, "a 2x figure against a 1x one")
         for chapter in chapters:
             context = browser.new_context(viewport={"width": 1400, "height": 1000})  # cold cache
             off_site: list[str] = []
@@ -116,8 +119,8 @@ if __name__ == "__main__":
     names = [a for a in args if not a.startswith("--")]
     if "--all" in args:
         names = sorted(p.name for p in (ROOT / "book").glob("*.ipynb"))
-    if "--imports-only" in args:
+    if "--imports-only" in args or "--retina" in args:
         names = []
     elif not names:
         names = ["mesh_stiffness.ipynb", "time_response.ipynb", "gaps.ipynb"]
-    main(names, warm=warm, imports="--imports" in args or "--imports-only" in args)
+    main(names, warm=warm, imports="--imports" in args or "--imports-only" in args, retina="--retina" in args)

@@ -384,6 +384,17 @@ IMPORT_PROBE = (
 )
 
 
+#: What a 2x ("retina") figure costs the browser against a 1x one: one figure encoded three times each
+#: way, twice (``bench_live.py --retina``).
+RETINA_PROBE = (
+    ("imports", "%matplotlib inline\nimport matplotlib.pyplot as plt\nimport gearlib, gearlib.figures\n"
+                "from IPython.core.pylabtools import print_figure\np = gearlib.GearParameters()"),
+    ("draw the friction figure", "fig = gearlib.figures.friction_force_torque_figure(p)"),
+    *[(f"{name} x 3 ({k})", f"for _ in range(3): data = print_figure(fig, {fmt!r}, bbox_inches='tight')")
+      for k in ("first", "again") for name, fmt in (("PNG 1x", "png"), ("PNG 2x", "retina"))],
+)
+
+
 def import_probe(page, base, steps=IMPORT_PROBE, timeout_s=300):
     """Where a chapter's first seconds go in the browser: a notebook of one step a cell (``steps``:
     ``(label, code)``) is written into the live site's browser storage, opened (the kernel starts cold
