@@ -617,13 +617,18 @@ def write_paper_figures(out_dir: str | Path, fmt: str = "svg", params: GearParam
     if fmt not in FORMATS:
         raise ValueError(f"fmt={fmt!r} is invalid: valid formats are {', '.join(FORMATS)}")
     _check_layout(layout)
+    studies = _Studies(GearParameters() if params is None else params)
+    return _save_all(out_dir, fmt, [(e.stem, lambda e=e: _draw(e, studies, layout)) for e in PAPER_FIGURE_SET])
+
+
+def _save_all(out_dir: str | Path, fmt: str, drawings: list[tuple[str, Callable[[], Figure]]]) -> list[Path]:
+    """Draw each ``(stem, draw)`` in turn, save it as ``<stem>.<fmt>`` in ``out_dir`` and close it."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    studies = _Studies(GearParameters() if params is None else params)
     paths = []
-    for entry in PAPER_FIGURE_SET:
-        fig = _draw(entry, studies, layout)
-        path = out / f"{entry.stem}.{fmt}"
+    for stem, draw in drawings:
+        fig = draw()
+        path = out / f"{stem}.{fmt}"
         try:
             save_figure(fig, path, fmt)
         finally:
@@ -650,10 +655,7 @@ def draw_chapter_figure(stem: str, params: GearParameters | None = None, layout:
     if stem not in by_stem:
         raise ValueError(f"stem={stem!r} is invalid: the chapter figures are {', '.join(by_stem)}")
     _check_layout(layout)
-    fig = by_stem[stem].builder(_Studies(GearParameters() if params is None else params))
-    if layout == "slides":
-        _slide_layout(fig)
-    return fig
+    return _draw_chapter(by_stem[stem], _Studies(GearParameters() if params is None else params), layout)
 
 
 @takes_model(arg="params")
@@ -667,21 +669,15 @@ def write_chapter_figures(out_dir: str | Path, fmt: str = "svg", params: GearPar
         raise ValueError(f"fmt={fmt!r} is invalid: valid formats are {', '.join(FORMATS)}")
     _check_layout(layout)
     entries = _chapter_entries(chapters)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
     studies = _Studies(GearParameters() if params is None else params)
-    paths = []
-    for entry in entries:
-        fig = entry.builder(studies)
-        if layout == "slides":
-            _slide_layout(fig)
-        path = out / f"{entry.stem}.{fmt}"
-        try:
-            save_figure(fig, path, fmt)
-        finally:
-            plt.close(fig)
-        paths.append(path)
-    return paths
+    return _save_all(out_dir, fmt, [(e.stem, lambda e=e: _draw_chapter(e, studies, layout)) for e in entries])
+
+
+def _draw_chapter(entry: ChapterFigure, studies: _Studies, layout: str) -> Figure:
+    fig = entry.builder(studies)
+    if layout == "slides":
+        _slide_layout(fig)
+    return fig
 
 
 def save_figure(fig: Figure, path: str | Path, fmt: str) -> None:
