@@ -18,7 +18,7 @@ HTML := _build/html
 
 .PHONY: book test test-book-checks test-precomputed test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
         placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student \
-        pdf test-pdf test-static
+        pdf test-pdf test-static test-pages
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -35,7 +35,7 @@ book: $(STAMP) build-book lite
 ifdef BOOK_ORDER
 lite: build-book
 test-live test-precomputed: lite
-test-browser test-layout test-student: build-book
+test-pages test-browser test-layout test-student: build-book
 endif
 
 # The in-browser version (JupyterLite + Pyodide 0.27.7, offline) in $(HTML)/lite, from the chapter
@@ -133,7 +133,12 @@ test-book:
 test-book-checks: test-live test-precomputed test-static
 
 # The checks of the built pages (not live), one after another beside test-live.
-test-static: test-browser test-layout test-student test-pdf
+test-static: test-pages test-student test-pdf
+
+# The browser and layout checks in one run: they share each page load (tests/book/conftest.py).
+test-pages: $(STAMP) chromium
+	@test -f $(HTML)/index.html || $(MAKE) build-book
+	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_book_browser.py tests/book/test_book_layout.py
 
 # Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
 test-live: $(STAMP) chromium

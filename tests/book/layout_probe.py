@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import os
 import shutil
 import urllib.parse
@@ -327,12 +328,14 @@ JS_FIGURES_ON_A_PROJECTOR = """() => [...document.querySelectorAll('article.bd-a
 
 def measure_page(browser, docname: str, width: int) -> dict:
     """Everything :data:`JS_MEASURE` reads, for one page at one viewport width; at the widest of
-    :data:`WIDTHS` also the figures on a projector (``"projector"``: the page resized to
-    :data:`PROJECTOR` and settled, not loaded again)."""
+    :data:`WIDTHS` also the page's DOM once typeset and drawn (``"dom"``) and the figures on a
+    projector (``"projector"``: the page resized to :data:`PROJECTOR` and settled, not loaded
+    again)."""
     context, page, troubles = open_page(browser, docname, width)
     try:
         result = page.evaluate(JS_MEASURE, {"tolerance": TOLERANCE_PX})
         if width == max(WIDTHS):
+            result["dom"] = page.content()  # for the browser check (tests/book/test_book_browser.py)
             page.set_viewport_size({"width": PROJECTOR[0], "height": PROJECTOR[1]})
             page.evaluate(JS_SETTLE)
             result["projector"] = page.evaluate(JS_FIGURES_ON_A_PROJECTOR)
@@ -344,6 +347,23 @@ def measure_page(browser, docname: str, width: int) -> dict:
         if "src" in item:
             item["dpi"] = png_dpi(item.pop("src"))
     return result
+
+
+_MEASURED: dict[tuple[str, int], dict] = {}
+
+
+def measurement(browser, docname: str, width: int) -> dict:
+    """:func:`measure_page`, taken once a page and width per process and shared by every check that
+    reads it. With ``LAYOUT_REPORT`` set, each measurement (without its DOM) is appended to that
+    file as one JSON line."""
+    key = (docname, width)
+    if key not in _MEASURED:
+        _MEASURED[key] = measure_page(browser, docname, width)
+        report = os.environ.get("LAYOUT_REPORT")
+        if report:
+            with open(report, "a", encoding="utf-8") as fh:
+                fh.write(json.dumps({k: v for k, v in _MEASURED[key].items() if k != "dom"}) + "\n")
+    return _MEASURED[key]
 
 
 # --- images ------------------------------------------------------------------------------------

@@ -2,12 +2,14 @@
 
 The book must read offline: formulas typeset by the local MathJax, every image present and
 decodable, no error output or traceback, and every embedded widget drawn by the local
-@jupyter-widgets/html-manager.  The test needs the built book (``make test`` builds it first); it
-fails, it does not skip, when ``_build/html`` or Chromium is missing.
+@jupyter-widgets/html-manager.  The DOM read is that of the layout check's page load at the laptop's
+width (``tests/book/conftest.py``): run together, the two checks load each page once there. The test
+needs the built book (``make test`` builds it first); it fails, it does not skip, when
+``_build/html`` or Chromium is missing.
 
 Environment variables:
     BOOK_HTML_DIR  the built HTML folder (default: <repo>/_build/html)
-    CHROMIUM       the browser executable (default: chromium, chromium-browser or google-chrome on PATH)
+    CHROMIUM       the browser executable (default: chromium on PATH)
 """
 
 from __future__ import annotations
@@ -17,12 +19,7 @@ import io
 import json
 import os
 import re
-import shutil
-import subprocess
-import tempfile
 import urllib.parse
-from concurrent.futures import ThreadPoolExecutor
-from functools import lru_cache
 from pathlib import Path
 
 import pytest
@@ -30,27 +27,10 @@ import yaml
 from bs4 import BeautifulSoup
 from PIL import Image
 
+from tests.book import layout_probe as probe
+
 ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
-VIRTUAL_TIME_BUDGET_MS = 15000
-BROWSER_TIMEOUT_S = 180
-
-CHROMIUM_FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--disable-dev-shm-usage",
-    # Every host name fails to resolve: any attempt to reach a CDN fails as it would offline.
-    "--host-resolver-rules=MAP * ~NOTFOUND",
-    f"--virtual-time-budget={VIRTUAL_TIME_BUDGET_MS}",
-]
-
-
 def toc_pages() -> list[str]:
     """Docnames of every page listed in _toc.yml, in order."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
@@ -73,45 +53,26 @@ def toc_pages() -> list[str]:
 PAGES = toc_pages()
 
 
-def chromium() -> str:
-    for name in [os.environ.get("CHROMIUM"), "chromium", "chromium-browser", "google-chrome"]:
-        if name and shutil.which(name):
-            return shutil.which(name)
-    pytest.fail("Chromium not found: install it (apt-get install -y chromium) or set CHROMIUM")
-
-
 def page_path(docname: str) -> Path:
     return HTML_DIR / f"{docname}.html"
 
 
-def dump_dom(path: Path) -> str:
-    """The page's DOM after its scripts ran (MathJax, widget manager), network blocked."""
-    with tempfile.TemporaryDirectory(prefix="book-chromium-") as profile:
-        cmd = [chromium(), *CHROMIUM_FLAGS, f"--user-data-dir={profile}", "--dump-dom",
-               path.resolve().as_uri()]
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=BROWSER_TIMEOUT_S)
-    if proc.returncode != 0 or "<html" not in proc.stdout:
-        pytest.fail(f"chromium failed on {path} (exit {proc.returncode}):\n{proc.stderr[-2000:]}")
-    return proc.stdout
+@pytest.fixture(scope="module", params=PAGES)
+def rendered(request, browser) -> tuple[str, BeautifulSoup, BeautifulSoup]:
+    """(docname, static HTML as built, DOM after the browser ran the page) for one page.
 
+    The DOM is that of the layout check's page load at the laptop's width
+    (``layout_probe.measurement``: loaded offline, typeset, widgets drawn and images decoded). A
+    module-scoped fixture: pytest runs every check of one page before it opens the next."""
+    from tests.book.conftest import page_measurement
 
-@lru_cache(maxsize=1)
-def all_doms() -> dict[str, str]:
-    """Render every built page once, two browsers at a time (CI has two cores)."""
-    existing = [d for d in PAGES if page_path(d).is_file()]
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        doms = pool.map(lambda d: dump_dom(page_path(d)), existing)
-        return dict(zip(existing, doms))
-
-
-def rendered(docname: str) -> tuple[BeautifulSoup, BeautifulSoup]:
-    """(static HTML as built, DOM after the browser ran the page) for one page."""
+    docname = request.param
     path = page_path(docname)
     assert HTML_DIR.is_dir(), f"{HTML_DIR} is missing: build the book first (make build-book)"
     assert path.is_file(), f"{path} is missing: the page in _toc.yml was not built"
     source = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
-    dom = BeautifulSoup(all_doms()[docname], "html.parser")
-    return source, dom
+    dom = BeautifulSoup(page_measurement(browser, docname, max(probe.WIDTHS))["dom"], "html.parser")
+    return docname, source, dom
 
 
 def main_content(soup: BeautifulSoup):
@@ -132,10 +93,9 @@ def test_offline_assets_are_local():
         assert (offline / rel).is_file(), f"{offline / rel} missing: run scripts/vendor_assets.sh"
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_no_remote_scripts_or_styles(docname):
+def test_no_remote_scripts_or_styles(rendered):
     """No page loads a script or stylesheet from the internet."""
-    source, _ = rendered(docname)
+    docname, source, _ = rendered
     remote_prefixes = ("http:", "https:", "//")
     remote = [t["src"] for t in source.find_all("script", src=True)
               if t["src"].startswith(remote_prefixes)]
@@ -145,10 +105,9 @@ def test_no_remote_scripts_or_styles(docname):
     assert not remote, f"{docname} loads remote assets: {remote}"
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_formulas_typeset(docname):
+def test_formulas_typeset(rendered):
     """Every math element of the page is typeset by MathJax, without input errors."""
-    source, dom = rendered(docname)
+    docname, source, dom = rendered
     n_math = len(main_content(source).select(".math"))
     dom_math = main_content(dom).select(".math")
     untypeset = [m.get_text()[:80] for m in dom_math if m.find("mjx-container") is None]
@@ -180,10 +139,9 @@ def _decode_image(src: str, page: Path) -> Image.Image | None:
     return Image.open(target)
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_images_present_and_loadable(docname):
+def test_images_present_and_loadable(rendered):
     """Every image in the rendered page (figures and widget outputs) decodes to a real picture."""
-    source, dom = rendered(docname)
+    docname, source, dom = rendered
     n_source = len(main_content(source).find_all("img"))
     imgs = main_content(dom).find_all("img")
     assert len(imgs) >= n_source, f"{docname}: {n_source} images built, {len(imgs)} in the DOM"
@@ -201,10 +159,9 @@ def test_images_present_and_loadable(docname):
     assert not bad, f"{docname}: broken images: {bad}"
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_every_figure_has_its_caption_as_alt_text(docname):
+def test_every_figure_has_its_caption_as_alt_text(rendered):
     """A numbered figure's image tells a screen reader what it shows (book/_ext/page_layout.py)."""
-    source, _ = rendered(docname)
+    docname, source, _ = rendered
     def words(text: str) -> list[str]:
         # Words of two or more letters: the math of an alt text is read out as text (K_m, ÿ_p), that of
         # the caption is typeset; their single-letter symbols and subscripts are left out of both.
@@ -224,10 +181,9 @@ def test_every_figure_has_its_caption_as_alt_text(docname):
     assert not missing, f"{docname}: figures without a real alt text: {missing}"
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_no_error_output(docname):
+def test_no_error_output(rendered):
     """No traceback, no error or stderr cell output in the page."""
-    _, dom = rendered(docname)
+    docname, _, dom = rendered
     body = main_content(dom)
     text = body.get_text(" ")
     assert "Traceback" not in text, f"{docname}: a traceback is shown in the page"
@@ -239,10 +195,9 @@ def test_no_error_output(docname):
     assert not body.select(".system-message"), f"{docname}: Sphinx system message in the page"
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_widgets_rendered(docname):
+def test_widgets_rendered(rendered):
     """Every embedded widget view is drawn by the local html-manager."""
-    source, dom = rendered(docname)
+    docname, source, dom = rendered
     views = source.find_all("script", type="application/vnd.jupyter.widget-view+json")
     if not views:
         return
@@ -302,10 +257,9 @@ def test_chapter_views_number_figures_equations_and_exercises_as_the_book_does()
     assert found["exercises"] == numbering.exercises and len(numbering.exercises) >= 20
 
 
-@pytest.mark.parametrize("docname", PAGES)
-def test_no_alt_text_carries_latex(docname):
+def test_no_alt_text_carries_latex(rendered):
     """Math in an alt text is read out as text (book/_ext/page_layout.plain_math), never LaTeX source."""
-    source, _ = rendered(docname)
+    docname, source, _ = rendered
     raw = [img.get("alt", "")[:80] for img in main_content(source).find_all("img")
            if re.search(r"[\\{}$]", img.get("alt", ""))]
     assert raw == []

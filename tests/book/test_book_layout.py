@@ -24,9 +24,6 @@ Environment variables:
 
 from __future__ import annotations
 
-import json
-import os
-
 import pytest
 
 from tests.book import layout_probe as probe
@@ -34,43 +31,6 @@ from tests.book.test_book_browser import PAGES
 
 CASES = [(docname, width) for docname in PAGES for width in probe.WIDTHS]
 IDS = [f"{docname.rsplit('/', 1)[-1]}-{width}px" for docname, width in CASES]
-_MEASURED: dict[tuple[str, int], dict] = {}
-
-
-@pytest.fixture(scope="session")
-def browser():
-    from playwright.sync_api import sync_playwright
-
-    assert probe.HTML_DIR.is_dir(), f"{probe.HTML_DIR} is missing: build the book first (make build-book)"
-    try:
-        executable = probe.chromium_executable()
-    except FileNotFoundError as exc:
-        pytest.fail(str(exc))
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=executable, args=probe.CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
-@pytest.fixture
-def measured(browser, request):
-    """The measurement of one page at one width: taken once, shared by the tests of that case."""
-    docname, width = request.param
-    key = (docname, width)
-    if key not in _MEASURED:
-        path = probe.HTML_DIR / f"{docname}.html"
-        assert path.is_file(), f"{path} is missing: the page in _toc.yml was not built"
-        from playwright.sync_api import Error as PlaywrightError
-
-        try:
-            _MEASURED[key] = probe.measure_page(browser, docname, width)
-        except PlaywrightError as exc:  # a wait on MathJax, the widgets or the images timed out
-            pytest.fail(f"{docname} at {width} px did not finish drawing: {exc}", pytrace=False)
-        report = os.environ.get("LAYOUT_REPORT")
-        if report:
-            with open(report, "a", encoding="utf-8") as fh:
-                fh.write(json.dumps(_MEASURED[key]) + "\n")
-    return _MEASURED[key]
 
 
 @pytest.mark.parametrize("measured", CASES, ids=IDS, indirect=True)
