@@ -299,33 +299,27 @@ def test_slide_layout_puts_the_panels_side_by_side_on_16_to_9(number):
         plt.close(slide)
 
 
-def test_figures_command_writes_slides(tmp_path):
-    out = run("figures", "--out", str(tmp_path / "s"), "--format", "png", "--layout", "slides")
+def test_figures_command_writes_slides_of_the_papers_and_of_chapters_figures(tmp_path):
+    """``--layout slides``: the paper's 12 figures and, with ``--chapter``, each named chapter's own,
+    landscape. (Each chapter figure's drawing is checked against its chapter's in
+    tests/book/test_course_kit_figures.py; two chapters of quick figures do here.)"""
+    out = run("figures", "--out", str(tmp_path / "s"), "--format", "png", "--layout", "slides",
+              "--chapter", "friction", "--chapter", "time_response")
     assert out.returncode == 0, out.stderr
     from PIL import Image
 
     sizes = {p.name: Image.open(p).size for p in (tmp_path / "s").glob("*.png")}
-    assert len(sizes) == 12
-    wide = [n for n, (w, h) in sizes.items() if w > 1.5 * h]
-    assert len(wide) >= 10, sizes  # all but the drawn model (equal aspect) are landscape
+    paper = {n: wh for n, wh in sizes.items() if n.startswith("fig")}
+    assert len(paper) == 12
+    wide = [n for n, (w, h) in paper.items() if w > 1.5 * h]
+    assert len(wide) >= 10, paper  # all but the drawn model (equal aspect) are landscape
+    chapters = sorted(n for n in sizes if not n.startswith("fig"))
+    assert chapters == ["friction_friction_arms.png", "friction_friction_power.png", "friction_sliding_velocity.png",
+                        "time_response_periodic_check.png", "time_response_transient.png"]
+    for n in chapters:
+        w, h = sizes[n]
+        assert w > 1.5 * h, (n, w, h)  # a slide, landscape
     assert run("figures", "--out", str(tmp_path / "x"), "--layout", "poster").returncode == 2
-
-
-def test_figures_command_writes_a_chapters_own_figures_for_slides(tmp_path):
-    out = run("figures", "--out", str(tmp_path / "s"), "--format", "png", "--layout", "slides",
-              "--chapter", "forensics", "--chapter", "friction")
-    assert out.returncode == 0, out.stderr
-    from PIL import Image
-
-    names = sorted(p.name for p in (tmp_path / "s").glob("*.png"))
-    assert [n for n in names if not n.startswith("fig")] == [
-        "forensics_fingerprint.png", "forensics_friction_bound.png", "forensics_friction_stability.png",
-        "friction_friction_arms.png", "friction_friction_power.png", "friction_sliding_velocity.png"]
-    assert len(names) == 12 + 6
-    for n in names:
-        if not n.startswith("fig"):
-            w, h = Image.open(tmp_path / "s" / n).size
-            assert w > 1.5 * h, (n, w, h)  # a slide, landscape
     bad = run("figures", "--out", str(tmp_path / "x"), "--chapter", "nonsense")
     assert bad.returncode == 2 and "chapters=['nonsense'] is invalid" in bad.stderr
     assert "crack_detection" in bad.stderr and "Traceback" not in bad.stderr
