@@ -3,7 +3,8 @@
 #   make book   - create .venv, install the pinned stack, fetch the offline JavaScript, build the
 #                 book (HTML in _build/html) and print its path
 #   make test   - the same set-up, then every test: pytest on tests/, nbval over book/*.ipynb, the
-#                 strict book build and the headless-browser check of every page, offline
+#                 strict book build (of the outputs nbval reproduced) and the headless-browser check
+#                 of every page and of the live copy, offline
 SHELL := /bin/bash
 # gearlib works on 12 x 12 matrices: a multi-threaded BLAS only adds thread start-up cost and, with
 # several processes on two cores, slows the solvers 5-15 times. Exported to every kernel started here.
@@ -32,8 +33,14 @@ book: $(STAMP) build-book lite
 
 # In `make test` and `make test-book` (BOOK_ORDER set) the build comes first in one graph, so
 # that each check of the built book starts as soon as what it reads is built, beside the others.
+# The live copy needs the stored results of an execution of every chapter: the build's, or in
+# `make test` (BOOK_OUTPUTS=stored, the build rendering the stored outputs) nbval's.
 ifdef BOOK_ORDER
+ifeq ($(BOOK_OUTPUTS),stored)
+lite: test-notebooks
+else
 lite: build-book
+endif
 test-live test-precomputed: lite
 test-pages test-browser test-layout test-student: build-book
 endif
@@ -70,13 +77,17 @@ vendor:
 # Strict build: every notebook re-executed (execute_notebooks: force), every page re-read (--all),
 # any warning fails the build (-W -n), all warnings reported at once (--keep-going).
 # The build records the results the live copy loads instead of recomputing (gearlib.precomputed)
-# into $(PRECOMPUTED); scripts/build_lite.py puts them into the live copy's gearlib wheel.
+# into $(PRECOMPUTED); scripts/build_lite.py serves them beside the live copy.
+# BOOK_OUTPUTS=stored (make test): the stored outputs are rendered, not re-executed
+# (book/_ext/stored_outputs.py), because nbval runs every chapter, reproduces every stored output
+# and records the stored results; the build is as strict otherwise.
 PRECOMPUTED := _build/precomputed
+RECORD := rm -rf $(PRECOMPUTED); export GEARLIB_PRECOMPUTE_RECORD=$(CURDIR)/$(PRECOMPUTED)
 build-book: $(STAMP) vendor
-	@start=$$(date +%s); rm -rf $(PRECOMPUTED); \
-	GEARLIB_PRECOMPUTE_RECORD=$(CURDIR)/$(PRECOMPUTED) \
-	$(VENV)/bin/jupyter-book build --all . -W -n --keep-going || exit 1; \
-	echo "book build: $$(( $$(date +%s) - start )) s"
+	@start=$$(date +%s); \
+	if [ "$(BOOK_OUTPUTS)" != stored ]; then $(RECORD); fi; \
+	BOOK_OUTPUTS=$(BOOK_OUTPUTS) $(VENV)/bin/jupyter-book build --all . -W -n --keep-going || exit 1; \
+	echo "book build ($(if $(BOOK_OUTPUTS),$(BOOK_OUTPUTS) outputs,executed)): $$(( $$(date +%s) - start )) s"
 
 # The student edition: the same book without the exercise solutions, in _build/student/html (the
 # default book in $(HTML) keeps them). scripts/student_edition.py strips the solutions from copies of
@@ -87,12 +98,16 @@ book-student: $(STAMP) vendor
 	$(PY) scripts/student_edition.py --out $(STUDENT)
 	@echo "Student edition built: file://$(CURDIR)/$(STUDENT)/html/index.html"
 
-# Every test, two at a time (the project's machine has two cores), in one graph: the book build
-# starts at once, beside nbval, the unit tests and the oldest stack; the live check starts when the
-# live copy is built, and the checks of the static pages, the student and print editions and the
-# stored results take the other place as it frees. --output-sync keeps each report in one piece.
-test: $(STAMP)
-	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 build-book test-book-checks test-notebooks test-unit test-oldest
+# Every test, two at a time (the project's machine has two cores), in one graph. Every chapter is
+# executed once: nbval runs first, reproducing every stored output and recording the live copy's
+# stored results, beside the book build, which renders those stored outputs (BOOK_OUTPUTS=stored).
+# The live copy is built after nbval and its live check starts then; the unit tests, the oldest
+# stack, the checks of the static pages, of the student and print editions and of the stored
+# results take the other place as it frees. --output-sync keeps each report in one piece.
+# The installs are in the graph too: the oldest stack's and the live copy's venvs are made beside .venv's.
+test:
+	$(MAKE) -j2 --output-sync=target BOOK_ORDER=1 BOOK_OUTPUTS=stored \
+	    $(STAMP) test-notebooks build-book test-book-checks test-unit test-oldest
 
 # tests/book included (its checks of the built pages and of the live copy run in their own targets).
 test-unit: $(STAMP)
@@ -121,9 +136,10 @@ test-oldest: $(OLDEST_STAMP)
 
 # Every stored notebook output must be reproduced by a fresh run, numbers to 5 significant digits
 # (tests/book/nbval_numbers.py); only widget and timing cells are tagged nbval-ignore-output, each with
-# its reason in the cell's metadata. book/ is given explicitly; _build is never collected.
+# its reason in the cell's metadata. book/ is given explicitly; _build is never collected. The run
+# records the stored results of the live copy (gearlib.precomputed), as the build does.
 test-notebooks: $(STAMP)
-	$(PY) -m pytest -q -p no:cacheprovider -p tests.book.nbval_numbers --nbval book/ \
+	$(RECORD); $(PY) -m pytest -q -p no:cacheprovider -p tests.book.nbval_numbers --nbval book/ \
 	    --nbval-sanitize-with tests/book/nbval_sanitize.cfg --nbval-cell-timeout=300 \
 	    -o norecursedirs="_static_vendor _build .* *.egg-info"
 

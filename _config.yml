@@ -24,7 +24,8 @@ exclude_patterns:
   - "*.md"
 
 execute:
-  # Every notebook is re-run at every build, so a change in gearlib always shows in the book.
+  # Every notebook is re-run at every build, so a change in gearlib always shows in the book (make test
+  # runs each once, in nbval, and builds from the outputs it reproduced: book/_ext/stored_outputs.py).
   execute_notebooks: force
   timeout: 120
   raise_on_error: true
@@ -72,6 +73,8 @@ sphinx:
     page_layout: book/_ext/
     # api_docstrings: plain-text formulas (|a|) kept as written; links to front-door names resolved
     api_docstrings: book/_ext/
+    # stored_outputs: BOOK_OUTPUTS=stored (make test) renders the outputs nbval reproduces, not a second run
+    stored_outputs: book/_ext/
   config:
     # sphinxcontrib.bibtex is added by Jupyter Book when bibtex_bibfiles is set.
     bibtex_reference_style: author_year
