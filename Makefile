@@ -38,6 +38,9 @@ book: $(STAMP) build-book lite
 ifdef BOOK_ORDER
 ifeq ($(BOOK_OUTPUTS),stored)
 lite: test-notebooks
+# The live check takes longest: the other checks of the built book wait for the live copy (order
+# only), so that make gives the first place nbval frees to the live copy's build, not to them.
+test-pages book-student: | lite
 else
 lite: build-book
 endif
