@@ -19,7 +19,7 @@ HTML := _build/html
 
 .PHONY: book test test-book-checks test-precomputed test-unit test-oldest test-notebooks views lite serve test-live test-book test-browser build-book vendor chromium \
         placeholders open lab lab-reset notebooks bench scorecard clean derived book-student test-layout test-student \
-        pdf test-pdf test-static test-pages
+        pdf test-pdf test-static test-pages system-deps
 
 $(STAMP): pyproject.toml requirements/lock.txt
 	$(PYTHON) -m venv $(VENV)
@@ -61,8 +61,7 @@ $(LITE_STAMP): requirements/lite.txt
 	$(LITE_VENV)/bin/python -m pip check
 	touch $@
 
-lite: $(LITE_STAMP) views
-	@command -v npm >/dev/null || (apt-get update && apt-get install -y npm)
+lite: $(LITE_STAMP) views system-deps
 	$(LITE_VENV)/bin/python scripts/build_lite.py --views $(VIEWS) --site $(HTML)/lite --precomputed $(PRECOMPUTED)
 
 # JupyterLite does not run from file://: serve the built book on 127.0.0.1.
@@ -73,8 +72,7 @@ serve:
 
 # MathJax, RequireJS and the ipywidgets html-manager, fetched from the npm registry into the
 # git-ignored book/_static_vendor/ so that the built pages need no internet (see _config.yml).
-vendor:
-	@command -v npm >/dev/null || (apt-get update && apt-get install -y npm)
+vendor: system-deps
 	scripts/vendor_assets.sh
 
 # Strict build: every notebook re-executed (execute_notebooks: force), every page re-read (--all),
@@ -196,8 +194,15 @@ pdf: book-student chromium
 test-pdf: pdf
 	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_print_edition.py
 
-chromium:
-	@command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)
+chromium: system-deps
+
+# npm (the offline JavaScript, the live copy) and Chromium (the browser checks, the print edition)
+# from apt-get where missing, in one call: two apt-gets at once, as make -j2 would start them, fail
+# on dpkg's lock.
+system-deps:
+	@missing=""; command -v npm >/dev/null || missing="npm"; \
+	command -v chromium >/dev/null || missing="$$missing chromium"; \
+	if [ -n "$$missing" ]; then apt-get update && apt-get install -y $$missing; fi
 
 # Re-execute every chapter in place (after a change in gearlib), storing outputs and widget state.
 notebooks: $(STAMP)
