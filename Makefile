@@ -38,9 +38,10 @@ book: $(STAMP) build-book lite
 ifdef BOOK_ORDER
 ifeq ($(BOOK_OUTPUTS),stored)
 lite: test-notebooks
-# The live check takes longest: the other checks of the built book wait for the live copy (order
-# only), so that make gives the first place nbval frees to the live copy's build, not to them.
-test-pages book-student: | lite
+# The live check takes longest: the oldest stack's tests and the other checks of the built book wait
+# for the live copy (order only), so that make gives the place nbval frees to the live copy's build,
+# not to them; the unit tests fill the other place while nbval runs.
+test-pages book-student test-oldest: | lite
 else
 lite: build-book
 endif
