@@ -27,7 +27,9 @@ $(STAMP): pyproject.toml requirements/lock.txt
 	$(PIP) install --quiet -c requirements/lock.txt -e ".[test,book]"
 	touch $(STAMP)
 
-book: $(STAMP) build-book lite
+# BOOK_ORDER: the live copy after the build (it serves the build's stored results), even with make -j.
+book: $(STAMP)
+	@$(MAKE) --no-print-directory BOOK_ORDER=1 build-book lite
 	@echo "Book built: file://$(CURDIR)/$(HTML)/index.html (static pages); the live chapters need http: make serve"
 	@-$(PY) -m webbrowser -t "file://$(CURDIR)/$(HTML)/index.html" >/dev/null 2>&1 || true
 
