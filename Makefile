@@ -160,7 +160,8 @@ test-pages: $(STAMP) chromium
 	@test -f $(HTML)/index.html || $(MAKE) build-book
 	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_book_browser.py tests/book/test_book_layout.py
 
-# Three chapters opened live in headless Chromium (only 127.0.0.1 reachable): run all, move a slider.
+# Every chapter opened live in headless Chromium (only 127.0.0.1 reachable): Run All clicked at once,
+# a slider moved (tests/book/test_live_book.py).
 test-live: $(STAMP) chromium
 	@test -f $(HTML)/lite/index.html || $(MAKE) lite
 	$(PY) -m pytest -q -p no:cacheprovider tests/book/test_live_book.py

@@ -229,7 +229,7 @@ def check_stored_size(stored: list[Path]) -> None:
     if sizes and (total > STORED_LIMIT_MB or sizes[0][0] > STORED_ONE_LIMIT_MB):
         largest = ", ".join(f"{name} {mb:.1f} MB" for mb, name in sizes[:3])
         raise LiteBuildError(f"the stored results are {total:.1f} MB (at most {STORED_LIMIT_MB:g} MB, "
-                             f"{STORED_ONE_LIMIT_MB:g} MB for one), every chapter downloads them; largest: {largest}")
+                             f"{STORED_ONE_LIMIT_MB:g} MB for one), all served by the live site; largest: {largest}")
 
 
 def build_gearlib_wheel(out: Path, precomputed: list[Path] = ()) -> Path:
@@ -346,8 +346,8 @@ def main(argv: list[str] | None = None) -> int:
     args.views, args.site = args.views.resolve(), args.site.resolve()
     stored = sorted(args.precomputed.resolve().glob("*.pickle"))
     if not stored:
-        raise LiteBuildError(f"no precomputed results in {args.precomputed}: the book build records them "
-                             "(`make build-book`)")
+        raise LiteBuildError(f"no precomputed results in {args.precomputed}: the book build or nbval records them "
+                             "(`make build-book`, `make test-notebooks`)")
     log(f"precomputed results for the live copy: {', '.join(f.stem for f in stored)}")
     check_stored_size(stored)
     views = sorted(args.views.glob("*.ipynb"))

@@ -17,7 +17,6 @@ from __future__ import annotations
 import base64
 import io
 import json
-import os
 import re
 import urllib.parse
 from pathlib import Path
@@ -30,7 +29,7 @@ from PIL import Image
 from tests.book import layout_probe as probe
 
 ROOT = Path(__file__).resolve().parents[2]
-HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html"))
+HTML_DIR = probe.HTML_DIR  # BOOK_HTML_DIR, read in one place
 def toc_pages() -> list[str]:
     """Docnames of every page listed in _toc.yml, in order."""
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
@@ -67,12 +66,9 @@ def rendered(request, browser) -> tuple[str, BeautifulSoup, BeautifulSoup]:
     from tests.book.conftest import page_measurement
 
     docname = request.param
-    path = page_path(docname)
-    assert HTML_DIR.is_dir(), f"{HTML_DIR} is missing: build the book first (make build-book)"
-    assert path.is_file(), f"{path} is missing: the page in _toc.yml was not built"
-    source = BeautifulSoup(path.read_text(encoding="utf-8"), "html.parser")
-    dom = BeautifulSoup(page_measurement(browser, docname, max(probe.WIDTHS))["dom"], "html.parser")
-    return docname, source, dom
+    measured = page_measurement(browser, docname, max(probe.WIDTHS))  # fails if the page was not built
+    source = BeautifulSoup(page_path(docname).read_text(encoding="utf-8"), "html.parser")
+    return docname, source, BeautifulSoup(measured["dom"], "html.parser")
 
 
 def main_content(soup: BeautifulSoup):

@@ -1,5 +1,5 @@
-"""The live copy's build refuses stored results that every chapter would download in excess
-(``scripts/build_lite.py``, ``check_stored_size``)."""
+"""The live copy's build refuses stored results too large for the site to serve: in all, or one of
+them (``scripts/build_lite.py``, ``check_stored_size``)."""
 
 from __future__ import annotations
 
